@@ -7,8 +7,12 @@
 //
 // This is the project's one normal transform: a normal draw is Φ⁻¹ of one uniform, so every
 // variate uses a fixed number of uniforms and the stream layout never depends on the values drawn.
-// The central branch (85 % of draws) costs one division and no logarithm.
+// The central branch (85 % of draws) costs one division and no logarithm. The tails' logarithm is
+// the project's own (distributions/natural_log.hpp), so the eight-lane version
+// (distributions/inverse_normal_cdf_lanes.hpp) can reproduce it bit for bit.
 #include <cmath>
+
+#include "distributions/natural_log.hpp"
 
 namespace ergopop::distributions {
 
@@ -56,11 +60,16 @@ inline constexpr double f[8] = {1.0,
                                 1.42151175831644588870e-7,
                                 2.04426310338993978564e-15};
 
-// p(x) = Σ coefficients[i]·xⁱ, Horner's rule.
-inline double polynomial7(const double (&coefficients)[8], double x) noexcept {
-  double sum = coefficients[7];
-  for (int i = 6; i >= 0; --i) sum = sum * x + coefficients[i];
-  return sum;
+// p(x) = Σ coefficients[i]·xⁱ by Estrin's scheme, ((c0 + c1x) + (c2 + c3x)x²) + ((c4 + c5x) + (c6 +
+// c7x)x²)x⁴: a dependency chain of three products and sums instead of Horner's seven, which is what bounds
+// the eight-lane version's speed. With every coefficient positive and x ≥ 0 in each branch it is as well
+// conditioned as Horner's rule (no cancellation).
+inline double polynomial7(const double (&c)[8], double x) noexcept {
+  const double x2 = x * x;
+  const double x4 = x2 * x2;
+  const double low = (c[0] + c[1] * x) + (c[2] + c[3] * x) * x2;
+  const double high = (c[4] + c[5] * x) + (c[6] + c[7] * x) * x2;
+  return low + high * x4;
 }
 }  // namespace as241
 
@@ -74,7 +83,7 @@ inline double inverse_normal_cdf(double p) noexcept {
   }
   const double tail_p = q < 0.0 ? p : 1.0 - p;
   if (!(tail_p > 0.0)) return std::isnan(p) ? p : (q < 0.0 ? -HUGE_VAL : HUGE_VAL);
-  double r = std::sqrt(-std::log(tail_p));
+  double r = std::sqrt(-natural_log(tail_p));
   double z;
   if (r <= as241::kSplitTail) {
     r -= as241::kIntermediateOffset;

@@ -22,6 +22,9 @@ inline constexpr std::uint32_t kPhiloxW1 = 0xBB67AE85U;  // key bump: √3 − 1
 inline constexpr int kPhiloxRounds = 10;
 inline constexpr std::size_t kPhiloxLanes = 8;
 
+// Eight doubles, one per lane: the batch width every eight-lane routine of the population loop shares.
+using DoubleLanes = std::array<double, kPhiloxLanes>;
+
 // Counter words in, random words out; lane l is one counter {w0[l], w1[l], w2[l], w3[l]}.
 struct PhiloxLanes {
   alignas(32) std::array<std::uint32_t, kPhiloxLanes> w0{};

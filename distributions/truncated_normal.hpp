@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "distributions/inverse_normal_cdf.hpp"
+#include "distributions/inverse_normal_cdf_lanes.hpp"
 #include "distributions/worker_stream.hpp"
 
 namespace ergopop::distributions {
@@ -38,6 +39,18 @@ class TruncatedNormal {
     return x < lower_ ? lower_ : (x > upper_ ? upper_ : x);
   }
   [[nodiscard]] double sample(WorkerStream& stream) const noexcept { return quantile(stream.uniform01()); }
+  // quantile() of eight uniforms at once, bit for bit (through inverse_normal_cdf_lanes).
+  void quantiles(const DoubleLanes& u, DoubleLanes& x) const noexcept {
+    DoubleLanes p;
+    for (std::size_t l = 0; l < kPhiloxLanes; ++l)
+      p[l] = mirrored_ ? tail_start_ - u[l] * mass_ : tail_start_ + u[l] * mass_;
+    DoubleLanes z;
+    inverse_normal_cdf_lanes(p, z);
+    for (std::size_t l = 0; l < kPhiloxLanes; ++l) {
+      const double v = mean_ + sd_ * (mirrored_ ? -z[l] : z[l]);
+      x[l] = v < lower_ ? lower_ : (v > upper_ ? upper_ : v);
+    }
+  }
 
  private:
   double mean_;

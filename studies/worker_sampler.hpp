@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "distributions/bivariate_normal.hpp"
+#include "distributions/inverse_normal_cdf_lanes.hpp"
 #include "distributions/philox_lanes.hpp"
 #include "distributions/truncated_normal.hpp"
 #include "distributions/worker_stream.hpp"
@@ -34,10 +35,32 @@ struct WorkerDraws {
   std::array<double, kMaxReportedJoints> resistance_min{};  // per group slot
 };
 
-// Consecutive workers drawn together by draw_batch: one eight-lane Philox call
-// (distributions/philox_lanes.hpp) per sampled strength or resistance variable serves them all.
+// Consecutive workers drawn together by draw_batch, as a structure of arrays (lane l is worker
+// first + l) so that the per-joint evaluation runs across the lanes: one eight-lane Philox call
+// (distributions/philox_lanes.hpp) and one eight-lane normal transform
+// (distributions/inverse_normal_cdf_lanes.hpp) per sampled strength or resistance variable serve them all.
 inline constexpr std::size_t kWorkerBatch = distributions::kPhiloxLanes;
-using WorkerBatch = std::array<WorkerDraws, kWorkerBatch>;
+using distributions::DoubleLanes;
+
+struct WorkerBatch {
+  std::array<models::Sex, kWorkerBatch> sex{};
+  DoubleLanes stature_m{};
+  DoubleLanes mass_kg{};
+  std::array<DoubleLanes, kMaxReportedJoints> strength_z{};      // [action slot][lane]
+  std::array<DoubleLanes, kMaxReportedJoints> resistance_min{};  // [group slot][lane]
+
+  [[nodiscard]] WorkerDraws worker(std::size_t lane) const noexcept {
+    WorkerDraws w;
+    w.sex = sex[lane];
+    w.stature_m = stature_m[lane];
+    w.mass_kg = mass_kg[lane];
+    for (std::size_t k = 0; k < kMaxReportedJoints; ++k) {
+      w.strength_z[k] = strength_z[k][lane];
+      w.resistance_min[k] = resistance_min[k][lane];
+    }
+    return w;
+  }
+};
 
 class WorkerSampler {
  public:
@@ -61,21 +84,26 @@ class WorkerSampler {
   // fatigue resistance is the first draw of its (seed, worker, variable) stream, word 0 of Philox
   // block 0, here computed for the batch's workers in one eight-lane call. Allocation-free.
   void draw_batch(std::uint64_t first, WorkerBatch& out) const noexcept {
-    for (std::size_t l = 0; l < kWorkerBatch; ++l) draw_body(first + l, out[l]);
+    for (std::size_t l = 0; l < kWorkerBatch; ++l) {
+      WorkerDraws body;
+      draw_body(first + l, body);
+      out.sex[l] = body.sex;
+      out.stature_m[l] = body.stature_m;
+      out.mass_kg[l] = body.mass_kg;
+    }
+    DoubleLanes u;
     for (std::size_t a = 0; a < action_variables_.size(); ++a) {
-      const distributions::PhiloxLanes words = first_words(first, action_variables_[a]);
-      for (std::size_t l = 0; l < kWorkerBatch; ++l)
-        out[l].strength_z[a] = distributions::inverse_normal_cdf(uniform_of(words.w0[l]));
+      first_uniforms(first, action_variables_[a], u);
+      distributions::inverse_normal_cdf_lanes(u, out.strength_z[a]);
     }
     for (std::size_t g = 0; g < resistance_.size(); ++g) {
       const ResistanceLaw& law = resistance_[g];
       if (!law.spread) {
-        for (WorkerDraws& w : out) w.resistance_min[g] = law.constant_min;
+        out.resistance_min[g].fill(law.constant_min);
         continue;
       }
-      const distributions::PhiloxLanes words = first_words(first, group_variables_[g]);
-      for (std::size_t l = 0; l < kWorkerBatch; ++l)
-        out[l].resistance_min[g] = law.spread->quantile(uniform_of(words.w0[l]));
+      first_uniforms(first, group_variables_[g], u);
+      law.spread->quantiles(u, out.resistance_min[g]);
     }
   }
 
@@ -88,10 +116,9 @@ class WorkerSampler {
     return (static_cast<double>(word) + 0.5) * kTwoToMinus32;
   }
 
-  // Philox block 0 of the streams (seed, first + l, variable), in WorkerStream's layout: counter
-  // {block, variable, worker low, worker high}, key {seed low, seed high}.
-  [[nodiscard]] distributions::PhiloxLanes first_words(std::uint64_t first,
-                                                       std::uint32_t variable) const noexcept {
+  // The first uniform of the streams (seed, first + l, variable): word 0 of Philox block 0 in
+  // WorkerStream's layout, counter {block, variable, worker low, worker high}, key {seed low, seed high}.
+  void first_uniforms(std::uint64_t first, std::uint32_t variable, DoubleLanes& u) const noexcept {
     distributions::PhiloxLanes lanes;
     for (std::size_t l = 0; l < kWorkerBatch; ++l) {
       const std::uint64_t worker = first + l;
@@ -101,7 +128,7 @@ class WorkerSampler {
     }
     distributions::philox4x32_10(lanes, static_cast<std::uint32_t>(seed_),
                                  static_cast<std::uint32_t>(seed_ >> kHalfBits));
-    return lanes;
+    for (std::size_t l = 0; l < kWorkerBatch; ++l) u[l] = uniform_of(lanes.w0[l]);
   }
 
   // Sex, stature and mass.
