@@ -23,6 +23,18 @@ class RunningStats {
     if (value > max_) max_ = value;
   }
   void merge(const RunningStats& other) noexcept;
+  // From already reduced moments (count, mean, M2 = Σ (x − mean)², min, max), e.g. a block's
+  // ShiftedSums (engine/shifted_sums.hpp).
+  [[nodiscard]] static RunningStats from_moments(std::uint64_t count, double mean, double m2, double min,
+                                                 double max) noexcept {
+    RunningStats s;
+    s.count_ = count;
+    s.mean_ = mean;
+    s.m2_ = m2;
+    s.min_ = min;
+    s.max_ = max;
+    return s;
+  }
 
   [[nodiscard]] std::uint64_t count() const noexcept { return count_; }
   // NaN when empty.

@@ -4,6 +4,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <span>
@@ -13,6 +14,7 @@
 #include "engine/outcome_buffer.hpp"
 #include "engine/quantile_sketch.hpp"
 #include "engine/reduce_workers.hpp"
+#include "engine/shifted_sums.hpp"
 #include "studies/percentile_grid.hpp"
 #include "studies/worker_outcome.hpp"
 #include "studies/worker_sampler.hpp"
@@ -44,6 +46,12 @@ struct JointSketches {
   engine::QuantileSketch met_s;
   engine::QuantileSketch rate;
   engine::QuantileSketch sustained_rate;
+};
+
+// A block's division-free sums (engine/shifted_sums.hpp), turned into its JointMoments at the block's end.
+struct BlockSums {
+  engine::ShiftedSums met_s;
+  engine::ShiftedSums capacity_at_end;
 };
 
 struct BlockAccumulator {
@@ -167,35 +175,43 @@ PopulationSummary run_population(const Study& study, const StaticTaskModel& mode
     return acc;
   };
   const auto per_block = [&](std::uint64_t first, std::uint64_t end, BlockAccumulator& acc) {
+    std::array<BlockSums, kMaxReportedJoints> sums{};
     WorkerBatch batch;
+    JointOutcomeLanes lanes;
     for (std::uint64_t batch_first = first; batch_first < end; batch_first += kWorkerBatch) {
       sampler.draw_batch(batch_first, batch);
-      const std::uint64_t batch_end = std::min<std::uint64_t>(end, batch_first + kWorkerBatch);
-      for (std::uint64_t i = batch_first; i < batch_end; ++i) {
-        const WorkerDraws& worker = batch[i - batch_first];
-        for (std::size_t j = 0; j < joint_count; ++j) {
-          const JointOutcome o = evaluate_joint(joints[j], worker);
-          JointMoments& m = acc.moments[j];
-          m.met_s.add(o.met_s);
-          const bool sustains = o.met_s >= duration_s;
+      const std::size_t batch_size = std::min<std::uint64_t>(end - batch_first, kWorkerBatch);
+      for (std::size_t j = 0; j < joint_count; ++j) {
+        evaluate_joint_lanes(joints[j], batch, lanes);
+        BlockSums& b = sums[j];
+        JointMoments& m = acc.moments[j];
+        for (std::size_t l = 0; l < batch_size; ++l) {
+          const double met_s = lanes.met_s[l];
+          const double rate = lanes.decay_rate_per_s[l];
+          b.met_s.add(met_s);
+          const bool sustains = met_s >= duration_s;
           if (sustains) {
-            m.capacity_at_end.add(std::exp(-o.decay_rate_per_s * duration_s));
+            b.capacity_at_end.add(std::exp(-rate * duration_s));
           } else {
             ++m.not_sustaining;
-            for (std::size_t t = 0; t < times.size(); ++t) m.exhausted[t] += o.met_s < times[t] ? 1U : 0U;
+            for (std::size_t t = 0; t < times.size(); ++t) m.exhausted[t] += met_s < times[t] ? 1U : 0U;
           }
           if (exact) {
             JointOutcomeArrays& a = stored[j];
-            a.met_s[i] = o.met_s;
-            a.signed_rate[i] = sustains ? o.decay_rate_per_s : -o.decay_rate_per_s;
+            a.met_s[batch_first + l] = met_s;
+            a.signed_rate[batch_first + l] = sustains ? rate : -rate;
           } else {
             JointSketches& s = acc.sketches[j];
-            s.met_s.add(o.met_s);
-            s.rate.add(o.decay_rate_per_s);
-            if (sustains) s.sustained_rate.add(o.decay_rate_per_s);
+            s.met_s.add(met_s);
+            s.rate.add(rate);
+            if (sustains) s.sustained_rate.add(rate);
           }
         }
       }
+    }
+    for (std::size_t j = 0; j < joint_count; ++j) {
+      acc.moments[j].met_s = sums[j].met_s.to_running_stats();
+      acc.moments[j].capacity_at_end = sums[j].capacity_at_end.to_running_stats();
     }
   };
   const BlockAccumulator total = engine::reduce_blocks(workers, options, make, per_block);
