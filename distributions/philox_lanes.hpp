@@ -31,6 +31,11 @@ struct PhiloxLanes {
   alignas(32) std::array<std::uint32_t, kPhiloxLanes> w1{};
   alignas(32) std::array<std::uint32_t, kPhiloxLanes> w2{};
   alignas(32) std::array<std::uint32_t, kPhiloxLanes> w3{};
+
+  // Word i (0 … 3) of every lane.
+  [[nodiscard]] const std::array<std::uint32_t, kPhiloxLanes>& word(unsigned i) const noexcept {
+    return i == 0 ? w0 : (i == 1 ? w1 : (i == 2 ? w2 : w3));
+  }
 };
 
 // Replaces every lane's counter by Philox4x32-10(counter, {key0, key1}). Allocation-free.

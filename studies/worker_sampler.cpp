@@ -1,5 +1,6 @@
 #include "studies/worker_sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ergopop::studies {
@@ -19,15 +20,22 @@ WorkerSampler::WorkerSampler(const Study& study, const StaticTaskModel& model)
           law.stature_mean_m, law.stature_sd_m, law.mass_log_mean, law.mass_log_sd, law.correlation);
     }
   }
-  for (models::JointAction action : model.actions())
-    action_variables_.push_back(kStrengthVariableBase +
-                                static_cast<std::uint32_t>(models::joint_action_index(action)));
+  const auto use_block = [this](std::uint32_t block) {
+    if (std::find(blocks_.begin(), blocks_.end(), block) == blocks_.end()) blocks_.push_back(block);
+  };
+  for (models::JointAction action : model.actions()) {
+    action_slots_.push_back(strength_draw(action));
+    use_block(action_slots_.back().block);
+  }
   for (std::size_t g = 0; g < model.groups().size(); ++g) {
-    group_variables_.push_back(kResistanceVariableBase + static_cast<std::uint32_t>(model.groups()[g]));
     const FatigueResistanceLaw& law = model.resistance_laws()[g];
     ResistanceLaw& r = resistance_.emplace_back();
+    r.slot = resistance_draw(model.groups()[g]);
     r.constant_min = law.mean_min;
-    if (law.sd_min > 0.0) r.spread.emplace(law.mean_min, law.sd_min, law.lower_min, law.upper_min);
+    if (law.sd_min > 0.0) {
+      r.spread.emplace(law.mean_min, law.sd_min, law.lower_min, law.upper_min);
+      use_block(r.slot.block);
+    }
   }
 }
 

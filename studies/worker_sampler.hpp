@@ -1,9 +1,10 @@
 #pragma once
 // Draws one virtual worker of a study's population: sex, stature and mass, a strength z-score per
-// joint action and a fatigue resistance m per muscle group. Each quantity has its own counter-based
-// stream (distributions/worker_stream.hpp) keyed by (seed, worker, variable), where the variable id
-// names the quantity itself (the strength action or muscle group, not its position in the study
-// file), so adding, removing or reordering joints never shifts the others' draws.
+// joint action and a fatigue resistance m per muscle group, from counter-based streams
+// (distributions/worker_stream.hpp) keyed by (seed, worker, variable): sex and anthropometry have a
+// stream each, and the single-uniform strength and resistance draws share one at fixed indices
+// (studies/single_draw_layout.hpp), so adding, removing or reordering joints never shifts the
+// others' draws.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -16,16 +17,15 @@
 #include "distributions/truncated_normal.hpp"
 #include "distributions/worker_stream.hpp"
 #include "models/sex.hpp"
+#include "studies/single_draw_layout.hpp"
 #include "studies/static_task_model.hpp"
 #include "studies/study.hpp"
 
 namespace ergopop::studies {
 
-// Stream variable ids. Strength and resistance ids are offset by the action / group enum value.
+// Stream variable ids (the third, kSingleDrawVariable, is in studies/single_draw_layout.hpp).
 inline constexpr std::uint32_t kSexVariable = 1;
 inline constexpr std::uint32_t kAnthropometryVariable = 2;
-inline constexpr std::uint32_t kStrengthVariableBase = 0x100;
-inline constexpr std::uint32_t kResistanceVariableBase = 0x200;
 
 struct WorkerDraws {
   models::Sex sex = models::Sex::male;
@@ -37,8 +37,9 @@ struct WorkerDraws {
 
 // Consecutive workers drawn together by draw_batch, as a structure of arrays (lane l is worker
 // first + l) so that the per-joint evaluation runs across the lanes: one eight-lane Philox call
-// (distributions/philox_lanes.hpp) and one eight-lane normal transform
-// (distributions/inverse_normal_cdf_lanes.hpp) per sampled strength or resistance variable serve them all.
+// (distributions/philox_lanes.hpp) per Philox block of the single-draw layout, and one eight-lane
+// normal transform (distributions/inverse_normal_cdf_lanes.hpp) per sampled strength or resistance,
+// serve them all.
 inline constexpr std::size_t kWorkerBatch = distributions::kPhiloxLanes;
 using distributions::DoubleLanes;
 
@@ -69,20 +70,21 @@ class WorkerSampler {
   // Allocation-free; the same (seed, worker) always gives the same draws.
   void draw(std::uint64_t worker, WorkerDraws& out) const noexcept {
     draw_body(worker, out);
-    for (std::size_t a = 0; a < action_variables_.size(); ++a) {
-      distributions::WorkerStream stream(seed_, worker, action_variables_[a]);
-      out.strength_z[a] = distributions::inverse_normal_cdf(stream.uniform01());
-    }
+    const distributions::WorkerStream single(seed_, worker, kSingleDrawVariable);
+    std::array<std::array<double, distributions::WorkerStream::kWordsPerBlock>, kSingleDrawBlocks> u{};
+    for (std::uint32_t block : blocks_) u[block] = single.uniform01_block(block);
+    for (std::size_t a = 0; a < action_slots_.size(); ++a)
+      out.strength_z[a] = distributions::inverse_normal_cdf(u[action_slots_[a].block][action_slots_[a].word]);
     for (std::size_t g = 0; g < resistance_.size(); ++g) {
-      distributions::WorkerStream stream(seed_, worker, group_variables_[g]);
       const ResistanceLaw& law = resistance_[g];
-      out.resistance_min[g] = law.spread ? law.spread->sample(stream) : law.constant_min;
+      const double uniform = u[law.slot.block][law.slot.word];
+      out.resistance_min[g] = law.spread ? law.spread->quantile(uniform) : law.constant_min;
     }
   }
 
-  // Workers first … first + kWorkerBatch − 1, bitwise as draw() gives each: a strength z-score or a
-  // fatigue resistance is the first draw of its (seed, worker, variable) stream, word 0 of Philox
-  // block 0, here computed for the batch's workers in one eight-lane call. Allocation-free.
+  // Workers first … first + kWorkerBatch − 1, bitwise as draw() gives each: the single-draw blocks
+  // the study uses are computed for the batch's workers in one eight-lane Philox call each.
+  // Allocation-free.
   void draw_batch(std::uint64_t first, WorkerBatch& out) const noexcept {
     for (std::size_t l = 0; l < kWorkerBatch; ++l) {
       WorkerDraws body;
@@ -91,9 +93,11 @@ class WorkerSampler {
       out.stature_m[l] = body.stature_m;
       out.mass_kg[l] = body.mass_kg;
     }
+    std::array<distributions::PhiloxLanes, kSingleDrawBlocks> words;
+    for (std::uint32_t block : blocks_) single_draw_words(first, block, words[block]);
     DoubleLanes u;
-    for (std::size_t a = 0; a < action_variables_.size(); ++a) {
-      first_uniforms(first, action_variables_[a], u);
+    for (std::size_t a = 0; a < action_slots_.size(); ++a) {
+      uniforms_of(words[action_slots_[a].block].word(action_slots_[a].word), u);
       distributions::inverse_normal_cdf_lanes(u, out.strength_z[a]);
     }
     for (std::size_t g = 0; g < resistance_.size(); ++g) {
@@ -102,7 +106,7 @@ class WorkerSampler {
         out.resistance_min[g].fill(law.constant_min);
         continue;
       }
-      first_uniforms(first, group_variables_[g], u);
+      uniforms_of(words[law.slot.block].word(law.slot.word), u);
       law.spread->quantiles(u, out.resistance_min[g]);
     }
   }
@@ -112,23 +116,24 @@ class WorkerSampler {
   static constexpr double kTwoToMinus32 = 1.0 / 4294967296.0;
 
   // WorkerStream's uniform of a 32-bit word, (w + 1/2)·2^−32 (distributions/worker_stream.hpp).
-  static double uniform_of(std::uint32_t word) noexcept {
-    return (static_cast<double>(word) + 0.5) * kTwoToMinus32;
+  static void uniforms_of(const std::array<std::uint32_t, kWorkerBatch>& words, DoubleLanes& u) noexcept {
+    for (std::size_t l = 0; l < kWorkerBatch; ++l)
+      u[l] = (static_cast<double>(words[l]) + 0.5) * kTwoToMinus32;
   }
 
-  // The first uniform of the streams (seed, first + l, variable): word 0 of Philox block 0 in
-  // WorkerStream's layout, counter {block, variable, worker low, worker high}, key {seed low, seed high}.
-  void first_uniforms(std::uint64_t first, std::uint32_t variable, DoubleLanes& u) const noexcept {
-    distributions::PhiloxLanes lanes;
+  // Philox block `block` of the streams (seed, first + l, kSingleDrawVariable), in WorkerStream's
+  // layout: counter {block, variable, worker low, worker high}, key {seed low, seed high}.
+  void single_draw_words(std::uint64_t first, std::uint32_t block,
+                         distributions::PhiloxLanes& lanes) const noexcept {
     for (std::size_t l = 0; l < kWorkerBatch; ++l) {
       const std::uint64_t worker = first + l;
-      lanes.w1[l] = variable;
+      lanes.w0[l] = block;
+      lanes.w1[l] = kSingleDrawVariable;
       lanes.w2[l] = static_cast<std::uint32_t>(worker);
       lanes.w3[l] = static_cast<std::uint32_t>(worker >> kHalfBits);
     }
     distributions::philox4x32_10(lanes, static_cast<std::uint32_t>(seed_),
                                  static_cast<std::uint32_t>(seed_ >> kHalfBits));
-    for (std::size_t l = 0; l < kWorkerBatch; ++l) u[l] = uniform_of(lanes.w0[l]);
   }
 
   // Sex, stature and mass.
@@ -160,9 +165,10 @@ class WorkerSampler {
   std::uint64_t seed_;
   double female_fraction_;
   std::array<SexLaw, models::kSexCount> sex_laws_;
-  std::vector<std::uint32_t> action_variables_;
-  std::vector<std::uint32_t> group_variables_;
+  std::vector<std::uint32_t> blocks_;   // the single-draw blocks the study's quantities use
+  std::vector<DrawSlot> action_slots_;  // per action slot
   struct ResistanceLaw {
+    DrawSlot slot;
     double constant_min = 0.0;                             // used when the law has no spread (SD 0)
     std::optional<distributions::TruncatedNormal> spread;  // the truncated normal otherwise
   };

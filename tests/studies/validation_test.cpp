@@ -124,7 +124,9 @@ TEST(Validation, MeanFailureCountIsCohortSizeTimesQuadratureFraction) {
   EXPECT_EQ(failures.cohorts, kCohorts);
   EXPECT_NEAR(failures.mean, n * p, 4 * se);
   EXPECT_NEAR(r.fraction_not_sustaining, p, 4 * se / n);
-  EXPECT_DOUBLE_EQ(r.fraction_not_sustaining * n, failures.mean);  // the same workers, two tallies
+  // The same workers, two tallies: an exact count, and Welford's running mean of the per-cohort counts,
+  // which rounds at every step (~1e-15 relative each over 10^4 cohorts).
+  EXPECT_NEAR(r.fraction_not_sustaining * n, failures.mean, 1e-11);
 }
 
 TEST(Validation, MeanOfCohortMeansIsThePopulationsMeanReductionOfSustainers) {
