@@ -11,7 +11,6 @@
 #include <limits>
 
 #include "distributions/inverse_normal_cdf.hpp"
-#include "distributions/inverse_normal_cdf_lanes.hpp"
 #include "distributions/worker_stream.hpp"
 
 namespace ergopop::distributions {
@@ -33,23 +32,19 @@ class TruncatedNormal {
 
   // Inverse CDF of the truncated law at u in (0, 1); always within [lower, upper].
   [[nodiscard]] double quantile(double u) const noexcept {
-    const double z = mirrored_ ? -inverse_normal_cdf(tail_start_ - u * mass_)
-                               : inverse_normal_cdf(tail_start_ + u * mass_);
-    const double x = mean_ + sd_ * z;
-    return x < lower_ ? lower_ : (x > upper_ ? upper_ : x);
+    return value_of_deviate(inverse_normal_cdf(deviate_probability(u)));
   }
   [[nodiscard]] double sample(WorkerStream& stream) const noexcept { return quantile(stream.uniform01()); }
-  // quantile() of eight uniforms at once, bit for bit (through inverse_normal_cdf_lanes).
-  void quantiles(const DoubleLanes& u, DoubleLanes& x) const noexcept {
-    DoubleLanes p;
-    for (std::size_t l = 0; l < kPhiloxLanes; ++l)
-      p[l] = mirrored_ ? tail_start_ - u[l] * mass_ : tail_start_ + u[l] * mass_;
-    DoubleLanes z;
-    inverse_normal_cdf_lanes(p, z);
-    for (std::size_t l = 0; l < kPhiloxLanes; ++l) {
-      const double v = mean_ + sd_ * (mirrored_ ? -z[l] : z[l]);
-      x[l] = v < lower_ ? lower_ : (v > upper_ ? upper_ : v);
-    }
+
+  // quantile(u) in two halves around the standard normal quantile, so that a batch can take Φ⁻¹ of
+  // many values in one call (distributions/inverse_normal_cdf_lanes.hpp) and still give these bits:
+  // quantile(u) = value_of_deviate(Φ⁻¹(deviate_probability(u))).
+  [[nodiscard]] double deviate_probability(double u) const noexcept {
+    return mirrored_ ? tail_start_ - u * mass_ : tail_start_ + u * mass_;
+  }
+  [[nodiscard]] double value_of_deviate(double z) const noexcept {
+    const double x = mean_ + sd_ * (mirrored_ ? -z : z);
+    return x < lower_ ? lower_ : (x > upper_ ? upper_ : x);
   }
 
  private:

@@ -5,10 +5,12 @@
 // stream each, and the single-uniform strength and resistance draws share one at fixed indices
 // (studies/single_draw_layout.hpp), so adding, removing or reordering joints never shifts the
 // others' draws.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "distributions/bivariate_normal.hpp"
@@ -95,19 +97,34 @@ class WorkerSampler {
     }
     std::array<distributions::PhiloxLanes, kSingleDrawBlocks> words;
     for (std::uint32_t block : blocks_) single_draw_words(first, block, words[block]);
-    DoubleLanes u;
-    for (std::size_t a = 0; a < action_slots_.size(); ++a) {
-      uniforms_of(words[action_slots_[a].block].word(action_slots_[a].word), u);
-      distributions::inverse_normal_cdf_lanes(u, out.strength_z[a]);
+    // Every sampled quantity's normal probability, then one Φ⁻¹ call for them all.
+    std::array<double, kMaxNormalDraws * kWorkerBatch> p;
+    std::size_t n = 0;
+    for (const DrawSlot& slot : action_slots_) {
+      uniforms_of(words[slot.block].word(slot.word), &p[n]);
+      n += kWorkerBatch;
     }
+    for (const ResistanceLaw& law : resistance_) {
+      if (!law.spread) continue;
+      uniforms_of(words[law.slot.block].word(law.slot.word), &p[n]);
+      for (std::size_t l = 0; l < kWorkerBatch; ++l) p[n + l] = law.spread->deviate_probability(p[n + l]);
+      n += kWorkerBatch;
+    }
+    std::array<double, kMaxNormalDraws * kWorkerBatch> z;
+    distributions::inverse_normal_cdf_lanes(std::span<const double>(p.data(), n),
+                                            std::span<double>(z.data(), n));
+    n = 0;
+    for (std::size_t a = 0; a < action_slots_.size(); ++a, n += kWorkerBatch)
+      std::copy_n(&z[n], kWorkerBatch, out.strength_z[a].begin());
     for (std::size_t g = 0; g < resistance_.size(); ++g) {
       const ResistanceLaw& law = resistance_[g];
       if (!law.spread) {
         out.resistance_min[g].fill(law.constant_min);
         continue;
       }
-      uniforms_of(words[law.slot.block].word(law.slot.word), u);
-      law.spread->quantiles(u, out.resistance_min[g]);
+      for (std::size_t l = 0; l < kWorkerBatch; ++l)
+        out.resistance_min[g][l] = law.spread->value_of_deviate(z[n + l]);
+      n += kWorkerBatch;
     }
   }
 
@@ -116,7 +133,9 @@ class WorkerSampler {
   static constexpr double kTwoToMinus32 = 1.0 / 4294967296.0;
 
   // WorkerStream's uniform of a 32-bit word, (w + 1/2)·2^−32 (distributions/worker_stream.hpp).
-  static void uniforms_of(const std::array<std::uint32_t, kWorkerBatch>& words, DoubleLanes& u) noexcept {
+  static constexpr std::size_t kMaxNormalDraws = 2 * kMaxReportedJoints;  // strength and resistance slots
+
+  static void uniforms_of(const std::array<std::uint32_t, kWorkerBatch>& words, double* u) noexcept {
     for (std::size_t l = 0; l < kWorkerBatch; ++l)
       u[l] = (static_cast<double>(words[l]) + 0.5) * kTwoToMinus32;
   }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -16,7 +17,7 @@
 namespace ergopop::distributions {
 namespace {
 
-using LanesFunction = void (*)(const DoubleLanes&, DoubleLanes&) noexcept;
+using LanesFunction = void (*)(std::span<const double>, std::span<double>) noexcept;
 
 // Probabilities spread over (0, 1) with extra weight in the tails, in an order that puts central and
 // tail values in the same batch.
@@ -32,20 +33,23 @@ std::vector<double> probe_probabilities() {
     p.push_back(std::pow(u, 9.0));
     p.push_back(1.0 - std::pow(u, 7.0));
   }
-  while (p.size() % kPhiloxLanes != 0) p.push_back(0.3);
   return p;
 }
 
 void expect_equals_scalar(LanesFunction lanes_function) {
   const std::vector<double> p = probe_probabilities();
-  for (std::size_t first = 0; first < p.size(); first += kPhiloxLanes) {
-    DoubleLanes in;
-    for (std::size_t l = 0; l < kPhiloxLanes; ++l) in[l] = p[first + l];
-    DoubleLanes out;
-    lanes_function(in, out);
-    for (std::size_t l = 0; l < kPhiloxLanes; ++l)
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(out[l]), std::bit_cast<std::uint64_t>(inverse_normal_cdf(in[l])))
-          << "p = " << in[l];
+  // Whole, in calls of every length from 1 to 70 (partial registers, several passes of 64 values).
+  std::vector<std::size_t> lengths{p.size()};
+  for (std::size_t n = 1; n <= 70; ++n) lengths.push_back(n);
+  for (std::size_t length : lengths) {
+    std::vector<double> z(p.size());
+    for (std::size_t first = 0; first < p.size(); first += length) {
+      const std::size_t n = std::min(length, p.size() - first);
+      lanes_function(std::span<const double>(&p[first], n), std::span<double>(&z[first], n));
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(z[i]), std::bit_cast<std::uint64_t>(inverse_normal_cdf(p[i])))
+          << "p = " << p[i] << ", calls of " << length;
   }
 }
 
@@ -57,8 +61,9 @@ TEST(InverseNormalCdfLanes, EqualsScalarBitForBit) {
 TEST(InverseNormalCdfLanes, KnownQuantilesAndNaN) {
   // Φ⁻¹(0.975) = 1.959963984540054 and Φ⁻¹(0.5) = 0 (standard tables); 0.975 is in the tail branch,
   // 0.6 in the central one next to it: Φ⁻¹(0.6) = 0.2533471031357997.
-  DoubleLanes in{0.975, 0.6, 0.5, std::numeric_limits<double>::quiet_NaN(), 0.025, 0.4, 0.9, 0.1};
-  DoubleLanes out;
+  const std::vector<double> in{0.975, 0.6, 0.5, std::numeric_limits<double>::quiet_NaN(),
+                               0.025, 0.4, 0.9, 0.1};
+  std::vector<double> out(in.size());
   inverse_normal_cdf_lanes(in, out);
   EXPECT_NEAR(out[0], 1.959963984540054, 1e-15);
   EXPECT_NEAR(out[1], 0.2533471031357997, 1e-15);
