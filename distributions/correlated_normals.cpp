@@ -52,13 +52,16 @@ CorrelatedNormals::CorrelatedNormals(const Eigen::MatrixXd& correlation)
       }
     }
   }
-  // Eigen's LLT reports NumericalIssue when a pivot is not positive; find which, for the message.
   const Eigen::LLT<Eigen::MatrixXd> llt(correlation);
   const Eigen::MatrixXd lower = llt.matrixL();
   if (llt.info() != Eigen::Success || !(lower.diagonal().array() > 0.0).all()) {
-    Eigen::Index pivot = 0;
-    while (pivot < lower.rows() && lower(pivot, pivot) > 0.0) ++pivot;
-    throw std::invalid_argument(where + "not positive definite (Cholesky pivot " + std::to_string(pivot + 1) +
+    // Eigen does not say which pivot failed: it is the order of the smallest leading block that is
+    // not positive definite.
+    Eigen::Index pivot = 1;
+    while (pivot < correlation.rows() &&
+           Eigen::LLT<Eigen::MatrixXd>(correlation.topLeftCorner(pivot, pivot)).info() == Eigen::Success)
+      ++pivot;
+    throw std::invalid_argument(where + "not positive definite (Cholesky pivot " + std::to_string(pivot) +
                                 " is not > 0); check that the correlations are mutually consistent");
   }
   factor_.assign(dimension_ * dimension_, 0.0);

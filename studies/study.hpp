@@ -58,6 +58,16 @@ struct AnthropometryLaw {
   [[nodiscard]] bool fixed() const { return stature_sd_m == 0.0 && mass_log_sd == 0.0; }
 };
 
+// Correlation between the strength z-scores of joint actions of one worker (a strong shoulder tends to
+// come with a strong elbow): matrix[i][j] between actions[i] and actions[j], symmetric, unit
+// diagonal, positive definite. Actions not listed are independent of all others. Empty: every
+// action independent, as the paper's percentile tables treat them.
+struct StrengthCorrelation {
+  std::vector<std::string> actions;
+  std::vector<std::vector<double>> matrix;
+  [[nodiscard]] bool empty() const { return actions.empty(); }
+};
+
 struct PopulationSpec {
   double female_fraction = 0.0;
   AnthropometryLaw male;
@@ -65,6 +75,7 @@ struct PopulationSpec {
   // The body on which calibrated strengths are anchored (the paper's 50th-percentile male).
   double reference_stature_m = 0.0;
   double reference_mass_kg = 0.0;
+  StrengthCorrelation strength_correlation;
 };
 
 // Intermittent work: hold the posture for work_s, rest (no load) for rest_s, repeat until the

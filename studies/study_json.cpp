@@ -64,6 +64,9 @@ nlohmann::ordered_json study_to_json(const Study& study) {
       {"reference_body", {{"stature_m", p.reference_stature_m}, {"mass_kg", p.reference_mass_kg}}}};
   if (p.female_fraction < 1.0) population["male"] = anthropometry_json(p.male);
   if (p.female_fraction > 0.0) population["female"] = anthropometry_json(p.female);
+  if (!p.strength_correlation.empty())
+    population["strength_correlation"] = {{"actions", p.strength_correlation.actions},
+                                          {"matrix", p.strength_correlation.matrix}};
   nlohmann::ordered_json out = {
       {"name", study.name},
       {"description", study.description},

@@ -6,9 +6,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Core>
+
+#include "distributions/correlated_normals.hpp"
 #include "models/anthropometric_population.hpp"
 #include "models/fatigue_model_registry.hpp"
 #include "models/fatigue_resistance.hpp"
+#include "models/joint_strength.hpp"
 #include "studies/builtin_studies.hpp"
 #include "studies/yaml_input.hpp"
 
@@ -50,8 +54,67 @@ AnthropometryLaw parse_anthropometry(const YamlInput& in, const YAML::Node& node
   return law;
 }
 
+// population.strength_correlation: {actions: [names], matrix: [[rows]]}, checked entry by entry and
+// for positive definiteness (a Cholesky factor must exist to sample it).
+StrengthCorrelation parse_strength_correlation(const YamlInput& in, const YAML::Node& node) {
+  const std::string what = "population.strength_correlation";
+  in.require_map(node, what, {"actions", "matrix"});
+  StrengthCorrelation c;
+  const YAML::Node actions = in.required(node, "actions");
+  if (!actions.IsSequence() || actions.size() < 2)
+    in.fail(actions, what + ".actions: expected a list of at least two joint actions");
+  for (const YAML::Node& a : actions) {
+    const std::string name = in.text(a, what + ".actions");
+    try {
+      (void)models::parse_joint_action(name);
+    } catch (const std::invalid_argument& e) {
+      in.fail(a, e.what());
+    }
+    if (std::find(c.actions.begin(), c.actions.end(), name) != c.actions.end())
+      in.fail(a, what + ".actions: '" + name + "' is listed twice");
+    c.actions.push_back(name);
+  }
+  const YAML::Node matrix = in.required(node, "matrix");
+  const std::size_t n = c.actions.size();
+  if (!matrix.IsSequence() || matrix.size() != n)
+    in.fail(matrix, what + ".matrix: expected " + std::to_string(n) + " rows, one per action");
+  Eigen::MatrixXd r(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const YAML::Node row = matrix[i];
+    if (!row.IsSequence() || row.size() != n)
+      in.fail(row, what + ".matrix: expected row " + std::to_string(i + 1) + " to hold " + std::to_string(n) +
+                       " correlations");
+    std::vector<double>& values = c.matrix.emplace_back();
+    for (std::size_t j = 0; j < n; ++j) {
+      values.push_back(in.number_in(row[j], what + ".matrix", -1.0, 1.0));
+      r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = values.back();
+    }
+  }
+  try {
+    (void)distributions::CorrelatedNormals(r);
+  } catch (const std::invalid_argument& e) {
+    in.fail(matrix, what + ": " + e.what());
+  }
+  return c;
+}
+
+// Every action of the correlation must be one a joint of the study samples.
+void check_correlated_actions_sampled(const YamlInput& in, const YAML::Node& population,
+                                      const PopulationSpec& p, const std::vector<OutcomeJointSpec>& joints) {
+  for (std::size_t i = 0; i < p.strength_correlation.actions.size(); ++i) {
+    const std::string& action = p.strength_correlation.actions[i];
+    const bool sampled = std::any_of(joints.begin(), joints.end(),
+                                     [&](const OutcomeJointSpec& j) { return j.strength.action == action; });
+    if (!sampled)
+      in.fail(
+          population["strength_correlation"]["actions"][i],
+          "population.strength_correlation: no joint of the study has the strength action '" + action + "'");
+  }
+}
+
 PopulationSpec parse_population(const YamlInput& in, const YAML::Node& node) {
-  in.require_map(node, "population", {"female_fraction", "male", "female", "reference_body"});
+  in.require_map(node, "population",
+                 {"female_fraction", "male", "female", "reference_body", "strength_correlation"});
   PopulationSpec p;
   if (node["female_fraction"])
     p.female_fraction = in.number_in(node["female_fraction"], "female_fraction", 0.0, 1.0);
@@ -63,6 +126,8 @@ PopulationSpec parse_population(const YamlInput& in, const YAML::Node& node) {
   in.require_map(ref, "population.reference_body", {"stature_m", "mass_kg"});
   p.reference_stature_m = in.number_in(in.required(ref, "stature_m"), "stature_m", 0.5, 2.5);
   p.reference_mass_kg = in.number_in(in.required(ref, "mass_kg"), "mass_kg", 20.0, 250.0);
+  if (node["strength_correlation"])
+    p.strength_correlation = parse_strength_correlation(in, node["strength_correlation"]);
   return p;
 }
 
@@ -214,6 +279,7 @@ Study parse_study(const std::string& text, const std::string& source) {
   s.task = parse_task(in, in.required(root, "task"));
   s.population = parse_population(in, in.required(root, "population"));
   s.joints = parse_joints(in, in.required(root, "joints"), s.population.female_fraction > 0.0);
+  check_correlated_actions_sampled(in, root["population"], s.population, s.joints);
   s.grid = parse_grid(in, root["grid"]);
   s.workers = in.count(in.required(root, "workers"), "workers", 1, kMaxWorkers);
   s.seed = in.count(in.required(root, "seed"), "seed", 0, std::numeric_limits<std::uint64_t>::max());

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
 
 namespace ergopop::studies {
 
@@ -26,6 +30,25 @@ WorkerSampler::WorkerSampler(const Study& study, const StaticTaskModel& model)
   for (models::JointAction action : model.actions()) {
     action_slots_.push_back(strength_draw(action));
     use_block(action_slots_.back().block);
+  }
+  const StrengthCorrelation& correlation = study.population.strength_correlation;
+  if (!correlation.empty()) {
+    const auto slots = static_cast<Eigen::Index>(model.actions().size());
+    Eigen::MatrixXd r = Eigen::MatrixXd::Identity(slots, slots);
+    const auto slot_of = [&](const std::string& name) {
+      const models::JointAction action = models::parse_joint_action(name);
+      const auto it = std::find(model.actions().begin(), model.actions().end(), action);
+      if (it == model.actions().end())
+        throw std::invalid_argument(
+            study.source +
+            ": population.strength_correlation: no joint of the study has the strength action '" + name +
+            "'");
+      return static_cast<Eigen::Index>(it - model.actions().begin());
+    };
+    for (std::size_t i = 0; i < correlation.actions.size(); ++i)
+      for (std::size_t j = 0; j < correlation.actions.size(); ++j)
+        r(slot_of(correlation.actions[i]), slot_of(correlation.actions[j])) = correlation.matrix[i][j];
+    strength_correlation_.emplace(r);
   }
   for (std::size_t g = 0; g < model.groups().size(); ++g) {
     const FatigueResistanceLaw& law = model.resistance_laws()[g];

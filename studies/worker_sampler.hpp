@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "distributions/bivariate_normal.hpp"
+#include "distributions/correlated_normals.hpp"
 #include "distributions/inverse_normal_cdf_lanes.hpp"
 #include "distributions/philox_lanes.hpp"
 #include "distributions/truncated_normal.hpp"
@@ -77,6 +78,8 @@ class WorkerSampler {
     for (std::uint32_t block : blocks_) u[block] = single.uniform01_block(block);
     for (std::size_t a = 0; a < action_slots_.size(); ++a)
       out.strength_z[a] = distributions::inverse_normal_cdf(u[action_slots_[a].block][action_slots_[a].word]);
+    if (strength_correlation_)
+      strength_correlation_->correlate(std::span(out.strength_z.data(), action_slots_.size()));
     for (std::size_t g = 0; g < resistance_.size(); ++g) {
       const ResistanceLaw& law = resistance_[g];
       const double uniform = u[law.slot.block][law.slot.word];
@@ -116,6 +119,7 @@ class WorkerSampler {
     n = 0;
     for (std::size_t a = 0; a < action_slots_.size(); ++a, n += kWorkerBatch)
       std::copy_n(&z[n], kWorkerBatch, out.strength_z[a].begin());
+    if (strength_correlation_) correlate_strengths(out);
     for (std::size_t g = 0; g < resistance_.size(); ++g) {
       const ResistanceLaw& law = resistance_[g];
       if (!law.spread) {
@@ -155,6 +159,16 @@ class WorkerSampler {
                                  static_cast<std::uint32_t>(seed_ >> kHalfBits));
   }
 
+  // The correlated strength z-scores of each lane, by the same function as draw() (so the same bits).
+  void correlate_strengths(WorkerBatch& out) const noexcept {
+    std::array<double, kMaxReportedJoints> scores;
+    for (std::size_t l = 0; l < kWorkerBatch; ++l) {
+      for (std::size_t a = 0; a < action_slots_.size(); ++a) scores[a] = out.strength_z[a][l];
+      strength_correlation_->correlate(std::span(scores.data(), action_slots_.size()));
+      for (std::size_t a = 0; a < action_slots_.size(); ++a) out.strength_z[a][l] = scores[a];
+    }
+  }
+
   // Sex, stature and mass.
   void draw_body(std::uint64_t worker, WorkerDraws& out) const noexcept {
     using distributions::WorkerStream;
@@ -186,6 +200,9 @@ class WorkerSampler {
   std::array<SexLaw, models::kSexCount> sex_laws_;
   std::vector<std::uint32_t> blocks_;   // the single-draw blocks the study's quantities use
   std::vector<DrawSlot> action_slots_;  // per action slot
+  // The study's strength correlation over the action slots (identity rows for unlisted actions);
+  // absent when every action is independent.
+  std::optional<distributions::CorrelatedNormals> strength_correlation_;
   struct ResistanceLaw {
     DrawSlot slot;
     double constant_min = 0.0;                             // used when the law has no spread (SD 0)

@@ -112,7 +112,10 @@ TEST(CorrelatedNormals, RejectsInconsistentMatrices) {
     CorrelatedNormals{three_by_three(0.9, -0.9, 0.9)};
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("not positive definite"), std::string::npos) << error.what();
+    // Its leading 2x2 block (ρ = 0.9) is positive definite; the whole matrix is not
+    // (det = 1 + 2·0.9·(−0.9)·0.9 − 3·0.81 = −2.89), so the third pivot fails.
+    EXPECT_NE(std::string(error.what()).find("not positive definite (Cholesky pivot 3 "), std::string::npos)
+        << error.what();
   }
   Eigen::MatrixXd asymmetric = three_by_three(0.1, 0.2, 0.3);
   asymmetric(0, 1) = 0.15;

@@ -115,3 +115,59 @@ TEST(StudyParser, MissingFileAndUnknownBuiltinAreErrors) {
 
 }  // namespace
 }  // namespace ergopop::studies
+
+namespace ergopop::studies {
+namespace {
+
+// kValid with a second, elbow joint and a strength correlation block (`matrix` its rows).
+std::string with_correlation(const std::string& actions, const std::string& matrix) {
+  std::string text = kValid;
+  const std::string elbow = R"(  - label: elbow
+    joint: right_elbow_flexion
+    muscle_group: elbow
+    strength: {model: calibrated, action: elbow_flexion, relative_load_at_mean: 0.0984, cv: 0.2458}
+)";
+  text.insert(text.find("workers:"), elbow);
+  const std::string block =
+      "  strength_correlation:\n    actions: " + actions + "\n    matrix: " + matrix + "\n";
+  text.insert(text.find("joints:"), block);
+  return text;
+}
+
+TEST(StudyParser, StrengthCorrelationIsReadAndEchoed) {
+  const Study study =
+      parse_study(with_correlation("[shoulder_flexion, elbow_flexion]", "[[1, 0.6], [0.6, 1]]"), "c.yaml");
+  ASSERT_EQ(study.population.strength_correlation.actions.size(), 2U);
+  EXPECT_EQ(study.population.strength_correlation.actions[1], "elbow_flexion");
+  EXPECT_EQ(study.population.strength_correlation.matrix[0][1], 0.6);
+}
+
+TEST(StudyParser, BadStrengthCorrelationNamesTheLine) {
+  // Line 13 is "    actions: …", line 14 "    matrix: …" (the block starts at line 12).
+  const std::string actions = "[shoulder_flexion, elbow_flexion]";
+  const std::string not_positive_definite =
+      error_of(with_correlation("[shoulder_flexion, elbow_flexion, shoulder_abduction]",
+                                "[[1, 0.9, -0.9], [0.9, 1, 0.9], [-0.9, 0.9, 1]]"));
+  EXPECT_EQ(not_positive_definite.rfind("bad.yaml:14:13: ", 0), 0U) << not_positive_definite;
+  EXPECT_NE(not_positive_definite.find("not positive definite (Cholesky pivot 3"), std::string::npos);
+  EXPECT_NE(error_of(with_correlation(actions, "[[1, 0.6], [0.5, 1]]")).find("symmetric"), std::string::npos);
+  EXPECT_EQ(error_of(with_correlation(actions, "[[1, 0.6]]")).rfind("bad.yaml:14:13: ", 0), 0U);
+  EXPECT_NE(error_of(with_correlation(actions, "[[1, 1.6], [1.6, 1]]")).find("in [-1, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_correlation(actions, "[[0.9, 0.6], [0.6, 1]]")).find("diagonal"),
+            std::string::npos);
+  const std::string unknown =
+      error_of(with_correlation("[shoulder_flexion, knee_flexion]", "[[1, 0], [0, 1]]"));
+  EXPECT_EQ(unknown.rfind("bad.yaml:13:33: ", 0), 0U) << unknown;
+  EXPECT_NE(
+      error_of(with_correlation("[shoulder_flexion, shoulder_flexion]", "[[1, 0], [0, 1]]")).find("twice"),
+      std::string::npos);
+  const std::string unsampled =
+      error_of(with_correlation("[shoulder_flexion, shoulder_abduction]", "[[1, 0.3], [0.3, 1]]"));
+  EXPECT_EQ(unsampled.rfind("bad.yaml:13:33: ", 0), 0U) << unsampled;
+  EXPECT_NE(unsampled.find("no joint of the study has the strength action 'shoulder_abduction'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace ergopop::studies

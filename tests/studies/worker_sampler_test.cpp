@@ -82,3 +82,62 @@ TEST(WorkerSampler, BatchDrawsDifferAcrossWorkers) {
 
 }  // namespace
 }  // namespace ergopop::studies
+
+namespace ergopop::studies {
+namespace {
+
+// The drilling study with its two strength actions correlated by rho.
+Study correlated_drilling(double rho) {
+  Study study = resolve_study("drilling");
+  study.population.strength_correlation.actions = {"shoulder_flexion", "elbow_flexion"};
+  study.population.strength_correlation.matrix = {{1.0, rho}, {rho, 1.0}};
+  return study;
+}
+
+TEST(WorkerSampler, StrengthScoresHaveTheStudysCorrelation) {
+  // Sample correlation of n bivariate normals: SE ≈ (1 − ρ²)/√n = 0.64/√200000 = 0.0014 at ρ = 0.6.
+  constexpr double kRho = 0.6;
+  constexpr int kWorkers = 200'000;
+  const Study study = correlated_drilling(kRho);
+  const StaticTaskModel model(study);
+  const WorkerSampler sampler(study, model);
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  for (int i = 0; i < kWorkers; ++i) {
+    WorkerDraws w;
+    sampler.draw(static_cast<std::uint64_t>(i), w);
+    const double x = w.strength_z[0];
+    const double y = w.strength_z[1];
+    sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
+  }
+  const double n = kWorkers;
+  const double r = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+  EXPECT_NEAR(r, kRho, 4 * 0.0014);
+  EXPECT_NEAR(sxx / n, 1.0, 4 * std::sqrt(2.0 / n));  // still standard normal margins
+  EXPECT_NEAR(syy / n, 1.0, 4 * std::sqrt(2.0 / n));
+}
+
+TEST(WorkerSampler, CorrelationKeepsTheFirstActionsScoreAndBatchesEqualSingleDraws) {
+  // L's first row is (1, 0): the first slot's score is its independent draw, whatever ρ.
+  const Study independent = resolve_study("drilling");
+  const Study correlated = correlated_drilling(0.8);
+  const StaticTaskModel model(correlated);
+  const WorkerSampler a(independent, model);
+  const WorkerSampler b(correlated, model);
+  WorkerBatch batch;
+  b.draw_batch(1000, batch);
+  for (std::size_t l = 0; l < kWorkerBatch; ++l) {
+    WorkerDraws wa;
+    WorkerDraws wb;
+    a.draw(1000 + l, wa);
+    b.draw(1000 + l, wb);
+    EXPECT_EQ(wa.strength_z[0], wb.strength_z[0]);
+    EXPECT_NE(wa.strength_z[1], wb.strength_z[1]);
+    // z₁ = ρ·w₀ + √(1 − ρ²)·w₁ (Cholesky of [[1, ρ], [ρ, 1]]).
+    EXPECT_NEAR(wb.strength_z[1], 0.8 * wa.strength_z[0] + 0.6 * wa.strength_z[1], 1e-15);
+    EXPECT_EQ(batch.worker(l).strength_z, wb.strength_z);
+    EXPECT_EQ(batch.worker(l).resistance_min, wb.resistance_min);
+  }
+}
+
+}  // namespace
+}  // namespace ergopop::studies
