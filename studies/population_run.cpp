@@ -213,6 +213,13 @@ PopulationSummary run_population(const Study& study, const StaticTaskModel& mode
       acc.moments[j].met_s = sums[j].met_s.to_running_stats();
       acc.moments[j].capacity_at_end = sums[j].capacity_at_end.to_running_stats();
     }
+    // Sort the sketches' staging runs here, in the block's own task, so that the serial block-order
+    // fold only merges sorted runs (the result is the same either way, engine/quantile_sketch.hpp).
+    for (JointSketches& s : acc.sketches) {
+      s.met_s.seal();
+      s.rate.seal();
+      s.sustained_rate.seal();
+    }
   };
   const BlockAccumulator total = engine::reduce_blocks(workers, options, make, per_block);
 
