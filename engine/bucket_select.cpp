@@ -1,33 +1,21 @@
 #include "engine/bucket_select.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "engine/order_key.hpp"
 #include "engine/order_statistics.hpp"
 
 namespace ergopop::engine {
 
 namespace {
 
-constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63;
 constexpr std::int32_t kNotWanted = -1;
 constexpr std::size_t kRangeSample = 8192;  // values read to set the bucket range
-
-// Unsigned key whose order is the numeric order of non-NaN doubles.
-std::uint64_t order_key(double x) noexcept {
-  const auto bits = std::bit_cast<std::uint64_t>(x);
-  return (bits & kSignBit) != 0 ? ~bits : bits | kSignBit;
-}
-
-// Inverse of order_key.
-double key_value(std::uint64_t key) noexcept {
-  return std::bit_cast<double>((key & kSignBit) != 0 ? key & ~kSignBit : ~key);
-}
 
 // key_of(x): order_key of x, or of |x|.
 template <class Key>

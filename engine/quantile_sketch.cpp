@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "engine/radix_sort.hpp"
+
 namespace ergopop::engine {
 namespace {
 std::uint64_t level_weight(std::size_t level) { return std::uint64_t{1} << level; }
@@ -30,6 +32,8 @@ QuantileSketch::QuantileSketch(std::size_t level_capacity, std::uint64_t expecte
   }
   // Streaming, a level never holds more than k values when k/2 arrive: k + k/2 covers every merge.
   scratch_.reserve(capacity_ + capacity_ / 2 + 1);
+  // The staging run never exceeds k + 1 values when streaming (radix_sort wants twice that in keys).
+  sort_keys_.reserve(2 * (capacity_ + 1));
 }
 
 void QuantileSketch::reject_nan() {
@@ -46,7 +50,7 @@ void QuantileSketch::ensure_level(std::size_t level) {
 
 void QuantileSketch::seal() {
   if (staging_sorted_) return;
-  std::sort(levels_[0].begin(), levels_[0].end());
+  radix_sort(levels_[0], sort_keys_);
   staging_sorted_ = true;
 }
 

@@ -85,6 +85,7 @@ class QuantileSketch {
   std::vector<std::vector<double>> levels_;  // levels_[h]: values of weight 2^h; sorted for h ≥ 1
   bool staging_sorted_ = true;               // whether levels_[0] is sorted
   std::vector<double> scratch_;              // merge buffer, reserved up front
+  std::vector<std::uint64_t> sort_keys_;     // radix_sort's keys for the staging run, reserved up front
   std::vector<unsigned char> next_offset_;   // per level: 0 or 1, alternating
   std::uint64_t count_ = 0;
   std::uint64_t error_weight_ = 0;  // E = Σ 2^h over compactions
