@@ -4,6 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/bench_support.hpp"
+
 #include "distributions/normal.hpp"
 #include "engine/quantile_sketch.hpp"
 #include "engine/reduce_workers.hpp"
@@ -15,9 +17,7 @@ constexpr std::uint64_t kWorkers = std::uint64_t{1} << 22;
 constexpr int kNormalsPerWorker = 4;
 
 void BM_ReduceWorkersFourNormals(benchmark::State& state) {
-  ergopop::engine::RunOptions options;
-  options.threads = static_cast<unsigned>(state.range(0));
-  options.show_progress = false;
+  const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(0));
   for (auto _ : state) {
     const ergopop::engine::RunningStats stats = ergopop::engine::reduce_workers(
         kWorkers, options, [] { return ergopop::engine::RunningStats{}; },
@@ -35,9 +35,7 @@ BENCHMARK(BM_ReduceWorkersFourNormals)->Arg(1)->Arg(2)->UseRealTime()->Unit(benc
 
 void BM_ReduceWorkersEmptyBody(benchmark::State& state) {
   // The engine's own cost per worker: blocks, tasks, accumulators, the ordered fold.
-  ergopop::engine::RunOptions options;
-  options.threads = static_cast<unsigned>(state.range(0));
-  options.show_progress = false;
+  const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(0));
   for (auto _ : state) {
     const ergopop::engine::RunningStats stats = ergopop::engine::reduce_workers(
         kWorkers, options, [] { return ergopop::engine::RunningStats{}; },
@@ -53,9 +51,7 @@ BENCHMARK(BM_ReduceWorkersEmptyBody)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchm
 void BM_ReduceBlocksQuantileSketch(benchmark::State& state) {
   // One streaming-quantile sketch (default capacity) fed one normal per worker, sealed at each block's
   // end so that the ordered merge is linear: the cost of the beyond-memory quantile path.
-  ergopop::engine::RunOptions options;
-  options.threads = static_cast<unsigned>(state.range(0));
-  options.show_progress = false;
+  const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(0));
   for (auto _ : state) {
     const ergopop::engine::QuantileSketch sketch = ergopop::engine::reduce_blocks(
         kWorkers, options, [] { return ergopop::engine::QuantileSketch{}; },

@@ -4,6 +4,8 @@
 // worker shows the work done and real time what the other load left of it.
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/bench_support.hpp"
+
 #include "studies/population_run.hpp"
 #include "studies/study_parser.hpp"
 
@@ -13,19 +15,13 @@ void BM_DrillingPopulation(benchmark::State& state) {
   const ergopop::studies::Study study = ergopop::studies::resolve_study("drilling");
   const ergopop::studies::StaticTaskModel model(study);
   const auto workers = static_cast<std::uint64_t>(state.range(0));
-  ergopop::engine::RunOptions options;
-  options.threads = static_cast<unsigned>(state.range(1));
-  options.show_progress = false;
+  const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(1));
   for (auto _ : state) {
     ergopop::studies::PopulationSummary summary =
         ergopop::studies::run_population(study, model, workers, options);
     benchmark::DoNotOptimize(summary);
   }
-  state.counters["workers_per_s"] = benchmark::Counter(
-      static_cast<double>(workers) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["ns_per_worker"] =
-      benchmark::Counter(static_cast<double>(workers) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  ergopop::benchmarks::set_worker_counters(state, workers);
 }
 
 // 1e6 workers: the study's default, exact quantiles. 4e7: beyond kExactQuantileWorkerLimit, the

@@ -3,6 +3,8 @@
 // table a "three_compartment_r" joint integrates per study (studies/joint_fatigue_evaluator.hpp).
 #include <benchmark/benchmark.h>
 
+#include "benchmarks/bench_support.hpp"
+
 #include "studies/joint_fatigue_evaluator.hpp"
 #include "studies/percentile_grid.hpp"
 #include "studies/scheduled_population.hpp"
@@ -15,17 +17,13 @@ void BM_DrillingWorkRestPopulation(benchmark::State& state) {
   const ergopop::studies::StaticTaskModel model(study);
   const auto evaluators = ergopop::studies::make_joint_fatigue_evaluators(study, model);
   const auto workers = static_cast<std::uint64_t>(state.range(0));
-  ergopop::engine::RunOptions options;
-  options.threads = static_cast<unsigned>(state.range(1));
-  options.show_progress = false;
+  const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(1));
   for (auto _ : state) {
     ergopop::studies::PopulationSummary summary =
         ergopop::studies::run_scheduled_population(study, model, evaluators, workers, options);
     benchmark::DoNotOptimize(summary);
   }
-  state.counters["ns_per_worker"] =
-      benchmark::Counter(static_cast<double>(workers) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  ergopop::benchmarks::set_worker_counters(state, workers);
 }
 
 BENCHMARK(BM_DrillingWorkRestPopulation)

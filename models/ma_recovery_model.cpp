@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "models/ma_endurance.hpp"
 #include "models/ma_fatigue.hpp"
 #include "models/ma_fatigue_model.hpp"
 #include "models/output_times.hpp"
@@ -88,20 +89,9 @@ void MaRecoveryModel::capacity(LoadHistory history, std::span<const double> time
 
 double MaRecoveryModel::endurance_s(LoadHistory history) const {
   validate_load_history(history);
-  const double scale_s = fatigue_resistance_min_ * ma::kSecondsPerMinute;
-  double start_s = 0.0;
-  double capacity_at_start = 1.0;
-  for (const LoadSegment& segment : history) {
-    const double f = segment.relative_load;
-    if (f > 0.0) {
-      if (capacity_at_start <= f) return start_s;
-      const double tau_s = scale_s * std::log(capacity_at_start / f) / f;
-      if (tau_s <= segment.duration_s) return start_s + tau_s;
-    }
-    capacity_at_start = evolve(capacity_at_start, f, segment.duration_s);
-    start_s += segment.duration_s;
-  }
-  return kNeverExhausted;
+  return ma_endurance_s(
+      history, fatigue_resistance_min_ * ma::kSecondsPerMinute,
+      [this](double capacity, double f, double duration_s) { return evolve(capacity, f, duration_s); });
 }
 
 }  // namespace ergopop::models
