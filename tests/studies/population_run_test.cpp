@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "studies/study_parser.hpp"
+#include "tests/support/critical_load.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -23,17 +24,7 @@ engine::RunOptions quiet(unsigned threads) {
   return o;
 }
 
-// MET < T ⇔ the relative load exceeds f* where −m·ln f*/f* = T (eq. 3), by bisection.
-double critical_load(double m_min, double duration_s) {
-  double lo = 1e-9;
-  double hi = 1.0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const double met_s = -m_min * std::log(mid) / mid * 60.0;
-    (met_s > duration_s ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+using test_support::critical_load;
 
 TEST(PopulationRun, FixedResistanceGivesAnalyticStrengthPercentiles) {
   Study study = resolve_study("drilling");

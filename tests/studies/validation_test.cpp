@@ -15,6 +15,7 @@
 
 #include "studies/population_run.hpp"
 #include "studies/study_parser.hpp"
+#include "tests/support/critical_load.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -43,16 +44,7 @@ Study validation_study(std::uint64_t cohorts) {
   return study;
 }
 
-// MET < T ⇔ f > f* with −m·ln f*/f* = T (eq. 3, m in minutes), by bisection.
-double critical_load(double m_min, double duration_s) {
-  double lo = 1e-9;
-  double hi = 1.0;
-  for (int i = 0; i < 200; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (-m_min * std::log(mid) / mid * 60.0 > duration_s ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
+using test_support::critical_load;
 
 // Strength z-score below which a worker of resistance m cannot sustain the hold: f = f0/(1 + cv·z).
 double critical_z(double m_min) { return (kLoadAtMean / critical_load(m_min, kDurationS) - 1) / kStrengthCv; }
