@@ -26,6 +26,8 @@ class OutcomeBuffer {
   // Element i is indeterminate until written.
   double& operator[](std::size_t i) noexcept { return data_[i]; }
   [[nodiscard]] std::span<const double> values() const noexcept { return {data_, size_}; }
+  // For selections that reorder the values in place.
+  [[nodiscard]] std::span<double> values() noexcept { return {data_, size_}; }
   [[nodiscard]] std::size_t size() const noexcept { return size_; }
 
  private:

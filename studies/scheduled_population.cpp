@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/order_statistics.hpp"
+#include "engine/outcome_buffer.hpp"
 #include "engine/reduce_workers.hpp"
 #include "engine/running_stats.hpp"
 #include "studies/joint_fatigue_evaluator.hpp"
@@ -102,9 +103,15 @@ PopulationSummary run_scheduled_population(const Study& study, const StaticTaskM
                                 std::to_string(joint_count) + "), got " + std::to_string(evaluators.size()));
   const WorkerSampler sampler(study, model);
 
-  // Every worker's endurance [j][i] and capacity [j][t·N + i], at the worker's own index.
-  std::vector<std::vector<double>> met_s(joint_count, std::vector<double>(workers));
-  std::vector<std::vector<double>> capacity(joint_count, std::vector<double>(workers * time_count));
+  // Every worker's endurance [j][i] and capacity [j][t·N + i], at the worker's own index, in
+  // uninitialised huge-page buffers (engine/outcome_buffer.hpp): the parallel loop writes every
+  // element first, and a zero fill here was serial.
+  std::vector<engine::OutcomeBuffer> met_s;
+  std::vector<engine::OutcomeBuffer> capacity;
+  for (std::size_t j = 0; j < joint_count; ++j) {
+    met_s.emplace_back(workers);
+    capacity.emplace_back(workers * time_count);
+  }
 
   const auto make = [&] {
     BlockAccumulator acc;
@@ -171,10 +178,9 @@ PopulationSummary run_scheduled_population(const Study& study, const StaticTaskM
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, time_count + 2, [&](std::size_t c) {
         if (c < time_count) {
-          out.normalized_strength[c] =
-              type7_percentiles(std::span(capacity[j]).subspan(c * workers, workers));
+          out.normalized_strength[c] = type7_percentiles(capacity[j].values().subspan(c * workers, workers));
         } else if (c == time_count) {
-          out.met_s.percentiles = type7_percentiles(met_s[j]);
+          out.met_s.percentiles = type7_percentiles(met_s[j].values());
         } else if (!sustained_reduction.empty()) {
           out.reduction_at_end.percentiles = type7_percentiles(sustained_reduction);
         }
