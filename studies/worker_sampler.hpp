@@ -136,9 +136,9 @@ class WorkerSampler {
   static constexpr int kHalfBits = 32;
   static constexpr double kTwoToMinus32 = 1.0 / 4294967296.0;
 
-  // WorkerStream's uniform of a 32-bit word, (w + 1/2)·2^−32 (distributions/worker_stream.hpp).
   static constexpr std::size_t kMaxNormalDraws = 2 * kMaxReportedJoints;  // strength and resistance slots
 
+  // WorkerStream's uniform of a 32-bit word, (w + 1/2)·2^−32 (distributions/worker_stream.hpp).
   static void uniforms_of(const std::array<std::uint32_t, kWorkerBatch>& words, double* u) noexcept {
     for (std::size_t l = 0; l < kWorkerBatch; ++l)
       u[l] = (static_cast<double>(words[l]) + 0.5) * kTwoToMinus32;
