@@ -99,15 +99,20 @@ struct GridSpec {
   std::vector<double> reduction_resistance_sigmas{0, 1, 2};
 };
 
-// What an experiment measured on a cohort, to compare a simulated cohort of the same size with.
-// Reductions are fractions (0.537 for 53.7 %).
-struct MeasuredCohort {
-  std::string source;
+// The figures a 40-worker-style experiment reports for one cohort, measured or simulated: the
+// strength reduction at the task's end among the workers who sustain it, as fractions (0.537 for
+// 53.7 %), and how many did not sustain it.
+struct CohortFigures {
   double reduction_mean = 0.0;
   double reduction_sd = 0.0;
   double reduction_min = 0.0;
   double reduction_max = 0.0;
   std::uint64_t not_sustaining = 0;
+};
+
+// What an experiment measured on a cohort, to compare a simulated cohort of the same size with.
+struct MeasuredCohort : CohortFigures {
+  std::string source;
 };
 
 // `ergopop validate`: simulate `cohorts` cohorts of `cohort_size` workers and compare each

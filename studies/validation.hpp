@@ -15,13 +15,7 @@ namespace ergopop::studies {
 
 // One simulated cohort. Reductions are fractions; NaN where undefined (mean, min and max with no
 // sustaining worker, SD with fewer than two).
-struct CohortOutcome {
-  double reduction_mean = 0.0;
-  double reduction_sd = 0.0;
-  double reduction_min = 0.0;
-  double reduction_max = 0.0;
-  std::uint64_t not_sustaining = 0;
-};
+using CohortOutcome = CohortFigures;
 
 // One statistic's distribution over the cohorts where it is defined, against the measured value.
 struct CohortStatistic {
