@@ -17,7 +17,7 @@ namespace {
 using ergopop::models::FatigueModel;
 
 constexpr double kShoulderResistanceMin = 0.7562;  // the paper's shoulder group, minutes
-constexpr double kShoulderDrillingLoad = 0.3047;   // SOURCES.md §1
+constexpr double kShoulderDrillingLoad = 0.3047;   // docs/sources.md, "The drilling case"
 constexpr double kWorkS = 30.0;
 constexpr double kRestS = 10.0;
 

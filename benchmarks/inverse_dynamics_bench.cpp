@@ -1,5 +1,6 @@
 // One inverse-dynamics call on the full 28-joint body, static and with velocities and accelerations, and
-// the per-worker static torque basis (the population engine's hot path, DESIGN.md).
+// the per-worker static torque basis (the population engine's hot path: docs/architecture.md, "The
+// per-worker loop allocates nothing").
 #include <benchmark/benchmark.h>
 
 #include <numbers>

@@ -1,5 +1,6 @@
 #pragma once
-// The percentiles every population table reports (issue 4, "Aggregation"), as probabilities.
+// The percentiles every population table reports (docs/architecture.md, "What flows through it"), as
+// probabilities.
 #include <array>
 
 namespace ergopop::engine {

@@ -1,6 +1,6 @@
 #pragma once
-// Picks a fatigue model by name, so that a study file can say which one to use (issue 3, "Every model
-// behind one small interface").
+// Picks a fatigue model by name, so that a study file can say which one to use; every model sits behind
+// the one small interface of models/fatigue_model.hpp.
 //
 //   "ma"                   the paper's model, closed form (MaFatigueModel)
 //   "ma_recovery"          Ma et al. 2010's fatigue and recovery, closed form (MaRecoveryModel)

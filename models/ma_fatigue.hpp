@@ -4,7 +4,7 @@
 // with m the fatigue resistance in minutes. Integrating gives
 //   F_cem(t) / MVC = exp(-k ∫_0^t f(u) du),  f = F_load / MVC,
 // and, for a constant load, the maximum endurance time MET = -ln(f) / (k f)   (eq. 3).
-// Time here is in seconds (SI, DESIGN.md); m stays in minutes as in the paper.
+// Time here is in seconds (SI, docs/architecture.md, "Units"); m stays in minutes as in the paper.
 #include <cmath>
 #include <limits>
 #include <stdexcept>

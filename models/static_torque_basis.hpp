@@ -3,7 +3,8 @@
 // Under this body model every segment mass is a fixed fraction of M and every lever arm a fixed fraction
 // of H, so gravity torques are H·M·a; forces at body points give H·b; pure external moments do not scale
 // and give c:  τ(H, M) = H·(M·a + b) + c.  a, b, c come from full Newton-Euler on reference bodies, once
-// per posture; a worker's torques are then a few multiply-adds (DESIGN.md, "The per-worker loop").
+// per posture; a worker's torques are then a few multiply-adds (docs/architecture.md, "The per-worker
+// loop allocates nothing").
 #include <span>
 
 #include "models/body_point.hpp"

@@ -4,7 +4,7 @@
 //
 // Why it exists: the paper takes its strengths from Chaffin, Andersson & Martin's (1999)
 // posture-dependent equations, whose coefficients could not be confirmed in any source available
-// to this project (see the report of issue 3). What the paper's tables do fix is the outcome: its
+// to this project (docs/sources.md, "Joint strength"). What the paper's tables do fix is the outcome: its
 // MET table implies, at the drilling posture, the mean worker's relative load f and the strength
 // CV per joint (models/drilling_calibration.hpp). A study therefore sets each mean so that the
 // mean worker's relative load at the task posture equals such a target (calibrated_mean_nm), and

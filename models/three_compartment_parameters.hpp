@@ -1,6 +1,7 @@
 #pragma once
 // Parameters of the three-compartment controller model (3CC) of Xia & Frey-Law (2008), J Biomech
-// 41:3046-3052, per joint region: the one home of these coefficients (DESIGN.md, "Provenance in data").
+// 41:3046-3052, per joint region: the one home of these coefficients (docs/architecture.md, "Provenance in
+// one place"; how firmly each was read: docs/sources.md, "Three-compartment model").
 //
 //  F, R  fatigue and recovery rates, s⁻¹: Frey-Law, Looft & Heitsman (2012), "A three-compartment muscle
 //        fatigue model accurately predicts joint-specific maximum endurance times for sustained isometric

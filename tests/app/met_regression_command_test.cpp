@@ -36,7 +36,8 @@ TEST(MetRegressionCommand, JsonParsesAndCarriesTheShoulderGroup) {
   for (const auto& m : j["models"]) {
     if (m["key"] != "frey_law_avin_2010_shoulder") continue;
     saw_frey_law_shoulder = true;
-    EXPECT_NEAR(m["m"].get<double>(), 0.591, 0.0015);  // SOURCES.md §3, on the paper's grid
+    // On the paper's grid (docs/sources.md, "Fatigue resistance and MET models").
+    EXPECT_NEAR(m["m"].get<double>(), 0.591, 0.0015);
     EXPECT_TRUE(m["paper_m"].is_null());
   }
   EXPECT_TRUE(saw_frey_law_shoulder);

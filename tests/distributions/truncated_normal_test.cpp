@@ -72,7 +72,7 @@ void expect_matches_law(const TruncatedNormal& law, int count) {
 }
 
 TEST(TruncatedNormal, HipBackFatigueResistanceStaysPositive) {
-  // Paper, hip/back group: m = 1.9701 ± 1.1476 min. Issue 4: "puts 4 % below zero":
+  // Paper, hip/back group: m = 1.9701 ± 1.1476 min, which an untruncated normal puts 4 % below zero:
   // Φ(−1.9701/1.1476) = Φ(−1.71671) = 0.0430 (normal table).
   const TruncatedNormal law(1.9701, 1.1476, 0.0, TruncatedNormal::kUnbounded);
   EXPECT_NEAR(1.0 - law.mass(), 0.0430, 0.0001);

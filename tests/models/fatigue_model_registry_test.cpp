@@ -15,7 +15,7 @@ namespace ergopop::models {
 namespace {
 
 constexpr double kShoulderResistanceMin = 0.7562;  // the paper's shoulder fatigue resistance, minutes
-constexpr double kShoulderDrillingLoad = 0.3047;   // SOURCES.md §1
+constexpr double kShoulderDrillingLoad = 0.3047;   // docs/sources.md, "The drilling case"
 
 FatigueModelParameters shoulder_worker() {
   FatigueModelParameters parameters;

@@ -53,7 +53,8 @@ TEST(FatigueResistanceRegression, ShoulderGroupReproducesThePaperTable) {
 }
 
 TEST(FatigueResistanceRegression, OtherConfirmedModels) {
-  // Values on the paper's grid, computed independently (SOURCES.md §2, §3).
+  // Values on the paper's grid, computed independently (docs/sources.md, "Fatigue resistance and MET
+  // models").
   const std::vector<std::pair<const char*, double>> expected = {
       {"rohmert_1960", 0.8328},
       {"sjogaard_1986", 1.147},

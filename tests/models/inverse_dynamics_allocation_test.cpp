@@ -1,6 +1,6 @@
-// The population engine's hot path must not allocate (DESIGN.md): count heap allocations made inside
-// inverse_dynamics and StaticTorqueBasis::torques. This program replaces the global operator new, which is
-// why it is a test file of its own.
+// The population engine's hot path must not allocate (docs/architecture.md, "The per-worker loop allocates
+// nothing"): count heap allocations made inside inverse_dynamics and StaticTorqueBasis::torques. This program
+// replaces the global operator new, which is why it is a test file of its own.
 #include <gtest/gtest.h>
 
 #include <atomic>

@@ -88,7 +88,8 @@ TEST(InverseDynamics, PaperDrillingPostureMatchesHandCalculation) {
   const double shoulder_with_arm = shoulder_load_only + kTestGravity * (a.upper_arm_kg * x_elbow / 2.0 +
                                                                         a.forearm_kg * (x_elbow + x_forearm) +
                                                                         a.hand_kg * (x_elbow + x_hand));
-  // The same numbers as SOURCES.md §5's worked reading: 7.45 / 10.30 and 11.46 / 18.92 N·m.
+  // The same numbers as the worked reading in docs/sources.md, "The body": 7.45 / 10.30 and
+  // 11.46 / 18.92 N·m.
   EXPECT_NEAR(elbow_load_only, 7.45, 0.01);
   EXPECT_NEAR(elbow_with_arm, 10.30, 0.01);
   EXPECT_NEAR(shoulder_load_only, 11.46, 0.01);

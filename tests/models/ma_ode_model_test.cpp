@@ -23,7 +23,7 @@ namespace ergopop::models {
 namespace {
 
 constexpr double kShoulderResistanceMin = 0.7562;  // the paper's shoulder fatigue resistance, minutes
-constexpr double kShoulderDrillingLoad = 0.3047;   // SOURCES.md §1
+constexpr double kShoulderDrillingLoad = 0.3047;   // docs/sources.md, "The drilling case"
 constexpr CvodeTolerances kTight{1e-10, 1e-13};
 
 std::vector<double> time_grid(double end_s, double step_s) {

@@ -4,10 +4,10 @@
 // reduction for the population with higher fatigue resistance" (180 s reduction table).
 //
 // The relative loads are the test's own inputs, derived from the paper's MET table
-// (SOURCES.md §1): inverting every cell gives, per column, one f for all three m rows; at the
-// mean strength S, f = 0.3047 (shoulder) and 0.0984 (elbow); the columns S + kσ are strengths
-// (1 + k·CV)·S at a fixed load with CV = 0.2311 (shoulder), 0.2458 (elbow), so
-// f_k = f_S / (1 + k·CV), k = −2 … 2.
+// (docs/sources.md, "The drilling case"): inverting every cell gives, per column, one f for all
+// three m rows; at the mean strength S, f = 0.3047 (shoulder) and 0.0984 (elbow); the columns
+// S + kσ are strengths (1 + k·CV)·S at a fixed load with CV = 0.2311 (shoulder), 0.2458 (elbow),
+// so f_k = f_S / (1 + k·CV), k = −2 … 2.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -32,7 +32,9 @@ constexpr std::array<int, 5> kStrengthColumns = {-2, -1, 0, 1, 2};  // S − 2σ
 double load_at_column(double load_at_mean, double cv, int k) { return load_at_mean / (1.0 + k * cv); }
 
 constexpr double kPercent = 100.0;
-constexpr double kTablePointTolerance = 0.6;  // percentage points (issue 3)
+// Percentage points: the printed cells lie within 0.4 points of the closed form (docs/sources.md, "The
+// drilling case").
+constexpr double kTablePointTolerance = 0.6;
 constexpr double kMetRelativeTolerance = 0.01;
 
 // ---- MET table, seconds; rows m̄ − σ, m̄, m̄ + σ; columns S − 2σ … S + 2σ ----

@@ -19,7 +19,7 @@ namespace ergopop::models {
 namespace {
 
 constexpr double kShoulderResistanceMin = 0.7562;  // the paper's shoulder fatigue resistance, minutes
-constexpr double kShoulderDrillingLoad = 0.3047;   // SOURCES.md §1, from the paper's MET table
+constexpr double kShoulderDrillingLoad = 0.3047;   // docs/sources.md, "The drilling case"
 
 TEST(MaRecoveryModel, CitedRecoveryRate) {
   EXPECT_DOUBLE_EQ(kMaRecoveryRatePerMin, 2.4);  // Ma et al. 2010, min⁻¹

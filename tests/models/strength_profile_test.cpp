@@ -74,9 +74,9 @@ TEST(CalibratedStrengthProfile, NameAndProvenanceSayWhatItIs) {
   EXPECT_NE(profile.provenance().find("could not be confirmed"), std::string_view::npos);
 }
 
-// Hand calculation with SOURCES.md §5's elbow torque from the load alone (7.45 N·m) and the
-// paper-implied drilling load f = 0.0984: S = 7.45 / 0.0984 = 75.711 N·m. The sign of the torque
-// does not matter (an extension moment is still a load).
+// Hand calculation with the drilling elbow torque from the load alone (7.45 N·m; docs/sources.md,
+// "The body") and the paper-implied drilling load f = 0.0984: S = 7.45 / 0.0984 = 75.711 N·m. The
+// sign of the torque does not matter (an extension moment is still a load).
 TEST(CalibratedMean, IsTorqueOverTargetLoad) {
   EXPECT_NEAR(calibrated_mean_nm(7.45, drilling::kElbow.relative_load), 75.7114, 1e-4);
   EXPECT_NEAR(calibrated_mean_nm(-7.45, drilling::kElbow.relative_load), 75.7114, 1e-4);

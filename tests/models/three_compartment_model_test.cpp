@@ -25,7 +25,8 @@
 namespace ergopop::models {
 namespace {
 
-// The drilling loads SOURCES.md §1 derives from the paper's MET table (mean-strength worker).
+// The drilling loads derived from the paper's MET table (mean-strength worker; docs/sources.md, "The
+// drilling case").
 constexpr double kShoulderDrillingLoad = 0.3047;
 constexpr double kElbowDrillingLoad = 0.0984;
 
@@ -64,9 +65,10 @@ TEST(ThreeCompartmentParameters, TableHoldsThePublishedValues) {
 
 TEST(ThreeCompartmentClosedForm, DrillingLoadsGiveTheDerivedEndurances) {
   // Hand calculation, shoulder: x = R(1−TL)/(F·TL) = 0.00168·0.6953/(0.0182·0.3047) = 0.210638,
-  // ET = −ln(1 − x)/R = 0.236530/0.00168 = 140.79 s (SOURCES.md §4: 140.8 s).
+  // ET = −ln(1 − x)/R = 0.236530/0.00168 = 140.79 s (docs/sources.md, "Three-compartment model": 140.8 s).
   EXPECT_NEAR(three_compartment_sustained_endurance_s(shoulder(), kShoulderDrillingLoad), 140.79, 0.01);
-  // Elbow: x = 0.00094·0.9016/(0.00912·0.0984) = 0.944391, ET = 2.88943/0.00094 = 3073.8 s (SOURCES: 3074 s).
+  // Elbow: x = 0.00094·0.9016/(0.00912·0.0984) = 0.944391, ET = 2.88943/0.00094 = 3073.8 s
+  // (docs/sources.md: 3074 s).
   EXPECT_NEAR(three_compartment_sustained_endurance_s(elbow(), kElbowDrillingLoad), 3073.8, 0.1);
   // Threshold R/(F+R) = 0.00094/0.01006 = 0.093439 for the elbow: below it the load is sustainable.
   EXPECT_EQ(three_compartment_sustained_endurance_s(elbow(), 0.0934), kNeverExhausted);

@@ -1,6 +1,6 @@
 #pragma once
 // Replaces the global operator new with one that counts every allocation in g_allocations, so a test
-// can assert that a call allocates nothing (DESIGN.md, "The per-worker loop is the hot path").
+// can assert that a call allocates nothing (docs/architecture.md, "The per-worker loop allocates nothing").
 // Include it from exactly one file of a test program: replacement allocation functions are defined
 // here, not declared inline, as the standard requires ([replacement.functions]). Every
 // tests/<layer>/<name>_test.cpp is a program of its own, so including it there is enough.
