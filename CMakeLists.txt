@@ -17,15 +17,18 @@ include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
 include(cmake/layers.cmake)
 
-# Layers, lowest first: a layer links only the layers listed after it (DESIGN.md, "Layers").
-ergopop_add_layer(distributions Boost::headers Random123::headers Eigen3::Eigen)
-ergopop_add_layer(models Eigen3::Eigen Boost::headers SUNDIALS::cvode SUNDIALS::nvecserial)
-ergopop_add_layer(engine ergopop::distributions TBB::tbb)
-ergopop_add_layer(studies ergopop::models ergopop::engine ergopop::distributions yaml-cpp
-                  nlohmann_json::nlohmann_json fmt::fmt)
+# Layers, lowest first: a layer links only layers below it (docs/architecture.md, "Layers").
+ergopop_add_layer(distributions distributions Boost::headers Random123::headers Eigen3::Eigen)
+ergopop_add_layer(models models Eigen3::Eigen Boost::headers SUNDIALS::cvode SUNDIALS::nvecserial)
+ergopop_add_layer(engine engine ergopop::distributions TBB::tbb)
+ergopop_add_layer(studies_input studies/input ergopop::models ergopop::distributions PRIVATE yaml-cpp)
+ergopop_add_layer(studies_pipeline studies/pipeline ergopop::studies_input ergopop::engine ergopop::models
+                  ergopop::distributions)
+ergopop_add_layer(studies_runs studies/runs ergopop::studies_pipeline ergopop::engine)
+ergopop_add_layer(reports reports ergopop::studies_runs fmt::fmt nlohmann_json::nlohmann_json)
 include(cmake/embed_studies.cmake)
-ergopop_embed_studies(ergopop_studies drilling drilling_mixed_workforce drilling_work_rest validation_40_workers
-                      validation_40_workers_above_average)
+ergopop_embed_studies(ergopop_studies_input drilling drilling_mixed_workforce drilling_work_rest
+                      validation_40_workers validation_40_workers_above_average)
 
 add_subdirectory(app)
 

@@ -9,8 +9,8 @@
 #include "app/commands.hpp"
 #include "models/anthropometric_population.hpp"
 #include "models/body_model.hpp"
-#include "studies/body_report.hpp"
-#include "studies/posture_file.hpp"
+#include "reports/body_report.hpp"
+#include "studies/input/posture_file.hpp"
 
 namespace ergopop::app {
 namespace {
@@ -31,8 +31,8 @@ void run_body(const BodyOptions& options) {
   const models::BodyModel body = models::BodyModel::build({options.stature_m, options.mass_kg});
   std::optional<studies::TaskState> state;
   if (!options.posture_file.empty()) state = studies::load_task_state_file(options.posture_file);
-  const std::string text = options.format == "json" ? studies::render_body_json(body, state)
-                                                    : studies::render_body_table(body, state);
+  const std::string text = options.format == "json" ? reports::render_body_json(body, state)
+                                                    : reports::render_body_table(body, state);
   std::fwrite(text.data(), 1, text.size(), stdout);
 }
 

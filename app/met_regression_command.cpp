@@ -6,7 +6,7 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "studies/met_regression_report.hpp"
+#include "reports/met_regression_report.hpp"
 
 namespace ergopop::app {
 
@@ -17,8 +17,8 @@ void add_met_regression_command(CLI::App& app) {
   auto format = std::make_shared<std::string>("table");
   cmd->add_option("--format", *format, "Output format: table or json")->capture_default_str();
   cmd->callback([format] {
-    const studies::MetRegressionFormat chosen = studies::parse_met_regression_format(*format);
-    const std::string output = studies::render_met_regression(studies::build_met_regression_report(), chosen);
+    const reports::MetRegressionFormat chosen = reports::parse_met_regression_format(*format);
+    const std::string output = reports::render_met_regression(reports::build_met_regression_report(), chosen);
     if (std::fwrite(output.data(), 1, output.size(), stdout) != output.size() || std::fflush(stdout) != 0) {
       throw std::runtime_error("met-regression: could not write the report to standard output");
     }

@@ -4,10 +4,11 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "studies/builtin_studies.hpp"
-#include "studies/output_file.hpp"
-#include "studies/run_study.hpp"
-#include "studies/study_parser.hpp"
+#include "reports/output_file.hpp"
+#include "reports/run_report.hpp"
+#include "studies/input/builtin_studies.hpp"
+#include "studies/input/study_parser.hpp"
+#include "studies/runs/run_study.hpp"
 
 namespace ergopop::app {
 
@@ -26,18 +27,18 @@ struct RunArguments {
 };
 
 void run(const RunArguments& args, const CLI::App& cmd) {
-  const studies::OutputFormat format = studies::parse_output_format(args.format);
+  const reports::OutputFormat format = reports::parse_output_format(args.format);
   studies::Study study = studies::resolve_study(args.study);
   if (cmd.count("--workers") > 0) study.workers = args.workers;
   if (cmd.count("--seed") > 0) study.seed = args.seed;
   engine::RunOptions options;
   options.threads = args.threads;
   options.show_progress = !args.quiet;
-  const std::string text = studies::render(studies::run_study(study, options), format);
+  const std::string text = reports::render(studies::run_study(study, options), format);
   if (args.output.empty()) {
     std::fwrite(text.data(), 1, text.size(), stdout);
   } else {
-    studies::write_output_file(args.output, text, args.force);
+    reports::write_output_file(args.output, text, args.force);
   }
 }
 

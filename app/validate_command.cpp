@@ -1,15 +1,15 @@
 // `ergopop validate [STUDY] [--cohorts N] [--seed S] [--threads T] [--format md|json] [--output FILE]
 // [--force] [--quiet]`: simulated cohorts of the study's experiment against its measured cohort
-// (studies/validation.hpp). Default study: the built-in validation_40_workers.
+// (studies/runs/validation.hpp). Default study: the built-in validation_40_workers.
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "app/commands.hpp"
-#include "studies/output_file.hpp"
-#include "studies/study_parser.hpp"
-#include "studies/validation.hpp"
+#include "reports/output_file.hpp"
+#include "reports/validation_report.hpp"
+#include "studies/input/study_parser.hpp"
 
 namespace ergopop::app {
 
@@ -40,12 +40,12 @@ void validate(const ValidateArguments& args, const CLI::App& cmd) {
   options.threads = args.threads;
   options.show_progress = !args.quiet;
   const studies::ValidationResult result = studies::run_validation(study, options);
-  const std::string text = args.format == "json" ? studies::render_validation_json(result)
-                                                 : studies::render_validation_markdown(result);
+  const std::string text = args.format == "json" ? reports::render_validation_json(result)
+                                                 : reports::render_validation_markdown(result);
   if (args.output.empty()) {
     std::fwrite(text.data(), 1, text.size(), stdout);
   } else {
-    studies::write_output_file(args.output, text, args.force);
+    reports::write_output_file(args.output, text, args.force);
   }
 }
 

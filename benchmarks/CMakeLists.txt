@@ -3,6 +3,6 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source ${bench_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ergopop::studies benchmark::benchmark benchmark::benchmark_main
+  target_link_libraries(${name} PRIVATE ergopop::reports benchmark::benchmark benchmark::benchmark_main
                                         ergopop_warnings)
 endforeach()

@@ -1,14 +1,14 @@
-// Cost of the general fatigue path (studies/scheduled_population.hpp): the drilling work-rest study
+// Cost of the general fatigue path (studies/runs/scheduled_population.hpp): the drilling work-rest study
 // (drill 30 s, rest 10 s, "ma_recovery" closed forms per worker) at 1 and 2 threads, and the one-off 3CC
-// table a "three_compartment_r" joint integrates per study (studies/joint_fatigue_evaluator.hpp).
+// table a "three_compartment_r" joint integrates per study (studies/pipeline/joint_fatigue_evaluator.hpp).
 #include <benchmark/benchmark.h>
 
 #include "benchmarks/bench_support.hpp"
 
-#include "studies/joint_fatigue_evaluator.hpp"
-#include "studies/percentile_grid.hpp"
-#include "studies/scheduled_population.hpp"
-#include "studies/study_parser.hpp"
+#include "studies/pipeline/joint_fatigue_evaluator.hpp"
+#include "studies/runs/percentile_grid.hpp"
+#include "studies/runs/scheduled_population.hpp"
+#include "studies/input/study_parser.hpp"
 
 namespace {
 

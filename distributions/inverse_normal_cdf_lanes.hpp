@@ -1,7 +1,7 @@
 #pragma once
 // Φ⁻¹ of many probabilities in one call, bit for bit inverse_normal_cdf (AS 241,
 // distributions/inverse_normal_cdf.hpp) of each: the population engine's eight-worker batches
-// (studies/worker_sampler.hpp) turn four to eight uniforms per worker into normal deviates, and the
+// (studies/pipeline/worker_sampler.hpp) turn four to eight uniforms per worker into normal deviates, and the
 // scalar transform was a third of the per-worker time.
 //
 // On x86-64 CPUs with AVX2 the central branch (|p − 1/2| ≤ 0.425, 85 % of draws) runs for every

@@ -1,20 +1,34 @@
 include(GoogleTest)
 
-# One test program per file, tests/<layer>/<name>_test.cpp -> ergopop_<layer>_<name>_test, so that
-# a single concept's tests build and run on their own.
-foreach(layer distributions models engine studies app)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+# One test program per file, tests/<folder>/<name>_test.cpp -> ergopop_<folder>_<name>_test (slashes as
+# underscores), linked to its own layer's library only, so that a test cannot lean on a layer above the one it
+# tests and a single concept's tests build and run on their own.
+set(test_layers
+    "distributions=ergopop::distributions"
+    "models=ergopop::models"
+    "engine=ergopop::engine"
+    "studies/input=ergopop::studies_input;yaml-cpp"
+    "studies/pipeline=ergopop::studies_pipeline"
+    "studies/runs=ergopop::studies_runs"
+    "reports=ergopop::reports"
+    "app=ergopop::reports")
+foreach(entry ${test_layers})
+  string(REPLACE "=" ";" parts "${entry}")
+  list(POP_FRONT parts folder)
+  string(REPLACE "/" "_" prefix ${folder})
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   foreach(source ${test_sources})
     get_filename_component(name ${source} NAME_WE)
-    set(target ergopop_${layer}_${name})
+    set(target ergopop_${prefix}_${name})
     add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE ergopop::studies GTest::gtest GTest::gmock GTest::gtest_main
-                                            ergopop_warnings)
+    target_link_libraries(${target} PRIVATE ${parts} GTest::gtest GTest::gmock GTest::gtest_main ergopop_warnings)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${target} PRIVATE ERGOPOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                  ERGOPOP_EXE="$<TARGET_FILE:ergopop>")
-    if(layer STREQUAL "app")
+    if(folder STREQUAL "app")
       add_dependencies(${target} ergopop)
     endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${prefix})
   endforeach()
 endforeach()
+add_subdirectory(regression)

@@ -1,0 +1,111 @@
+#include "reports/study_json.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "models/joint_table.hpp"
+
+namespace ergopop::reports {
+
+using namespace studies;  // the results this layer renders
+
+namespace {
+
+constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+
+// Joints with a non-zero value, by name, in degrees (or deg/s, deg/s²).
+nlohmann::ordered_json joint_map_deg(const models::JointVector& values_rad) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (int j = 0; j < models::kJointCount; ++j)
+    if (values_rad(j) != 0.0) out[std::string(models::joint_name(j))] = values_rad(j) * kDegreesPerRadian;
+  return out;
+}
+
+nlohmann::ordered_json vector3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::ordered_json anthropometry_json(const AnthropometryLaw& law) {
+  if (law.fixed()) return {{"stature_m", law.stature_mean_m}, {"mass_kg", std::exp(law.mass_log_mean)}};
+  return {{"set", law.set},
+          {"stature_mean_m", law.stature_mean_m},
+          {"stature_sd_m", law.stature_sd_m},
+          {"mass_log_mean_ln_kg", law.mass_log_mean},
+          {"mass_log_sd", law.mass_log_sd},
+          {"stature_log_mass_correlation", law.correlation}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json study_to_json(const Study& study) {
+  nlohmann::ordered_json loads = nlohmann::ordered_json::array();
+  for (const LoadSpec& load : study.task.state.loads)
+    loads.push_back({{"point", load.point},
+                     {"force_n", vector3(load.force_world_n)},
+                     {"moment_nm", vector3(load.moment_world_nm)}});
+  nlohmann::ordered_json joints = nlohmann::ordered_json::array();
+  for (const OutcomeJointSpec& j : study.joints) {
+    nlohmann::ordered_json resistance = {
+        {"mean", j.resistance.mean_min}, {"sd", j.resistance.sd_min}, {"lower", j.resistance.lower_min}};
+    resistance["upper"] = std::isfinite(j.resistance.upper_min)
+                              ? nlohmann::ordered_json(j.resistance.upper_min)
+                              : nlohmann::ordered_json(nullptr);
+    joints.push_back({{"label", j.label},
+                      {"joint", j.joint_name},
+                      {"muscle_group", j.muscle_group},
+                      {"strength",
+                       {{"model", j.strength.model},
+                        {"action", j.strength.action},
+                        {"relative_load_at_mean", j.strength.relative_load_at_mean},
+                        {"cv", j.strength.cv},
+                        {"female_ratio", j.strength.female_ratio}}},
+                      {"fatigue_resistance_min", resistance},
+                      {"fatigue_model", j.fatigue_model}});
+  }
+  const PopulationSpec& p = study.population;
+  nlohmann::ordered_json population = {
+      {"female_fraction", p.female_fraction},
+      {"reference_body", {{"stature_m", p.reference_stature_m}, {"mass_kg", p.reference_mass_kg}}}};
+  if (p.female_fraction < 1.0) population["male"] = anthropometry_json(p.male);
+  if (p.female_fraction > 0.0) population["female"] = anthropometry_json(p.female);
+  if (!p.strength_correlation.empty())
+    population["strength_correlation"] = {{"actions", p.strength_correlation.actions},
+                                          {"matrix", p.strength_correlation.matrix}};
+  nlohmann::ordered_json out = {
+      {"name", study.name},
+      {"description", study.description},
+      {"source", study.source},
+      {"task",
+       {{"duration_s", study.task.duration_s},
+        {"reporting_interval_s", study.task.reporting_interval_s},
+        {"state",
+         {{"posture_deg", joint_map_deg(study.task.state.angle_rad)},
+          {"velocity_deg_s", joint_map_deg(study.task.state.velocity_rad_s)},
+          {"acceleration_deg_s2", joint_map_deg(study.task.state.acceleration_rad_s2)},
+          {"loads", loads}}}}},
+      {"population", population},
+      {"joints", joints},
+      {"grid",
+       {{"strength_sigmas", study.grid.strength_sigmas},
+        {"met_resistance_sigmas", study.grid.met_resistance_sigmas},
+        {"reduction_resistance_sigmas", study.grid.reduction_resistance_sigmas}}},
+      {"workers", study.workers},
+      {"seed", study.seed}};
+  if (study.task.schedule)
+    out["task"]["schedule"] = {{"work_s", study.task.schedule->work_s},
+                               {"rest_s", study.task.schedule->rest_s}};
+  if (study.validation) {
+    const ValidationSpec& v = *study.validation;
+    out["validation"] = {{"joint", v.joint},
+                         {"cohort_size", v.cohort_size},
+                         {"cohorts", v.cohorts},
+                         {"measured",
+                          {{"source", v.measured.source},
+                           {"reduction_mean", v.measured.reduction_mean},
+                           {"reduction_sd", v.measured.reduction_sd},
+                           {"reduction_min", v.measured.reduction_min},
+                           {"reduction_max", v.measured.reduction_max},
+                           {"not_sustaining", v.measured.not_sustaining}}}};
+  }
+  return out;
+}
+
+}  // namespace ergopop::reports

@@ -1,0 +1,309 @@
+#include "studies/input/study_parser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/Core>
+
+#include "distributions/correlated_normals.hpp"
+#include "models/anthropometric_population.hpp"
+#include "models/fatigue_model_registry.hpp"
+#include "models/fatigue_resistance.hpp"
+#include "models/joint_strength.hpp"
+#include "studies/input/builtin_studies.hpp"
+#include "studies/input/task_state_yaml.hpp"
+#include "studies/input/yaml_input.hpp"
+
+namespace ergopop::studies {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr unsigned long long kMaxWorkers = 10'000'000'000ULL;
+// Longest task a study may describe: a working week, far beyond any static hold.
+constexpr double kMaxDurationS = 7 * 24 * 3600.0;
+
+AnthropometryLaw parse_anthropometry(const YamlInput& in, const YAML::Node& node, const std::string& what,
+                                     models::Sex sex) {
+  AnthropometryLaw law;
+  if (node.IsMap() && node["set"]) {
+    in.require_map(node, what, {"set", "stature_mass_correlation"});
+    law.set = in.text(node["set"], "set");
+    try {
+      const models::SexAnthropometry& data = models::for_sex(models::anthropometric_set(law.set), sex);
+      const models::NormalFit stature = models::normal_fit(data.stature_m);
+      const models::LognormalFit mass = models::lognormal_fit(data.mass_kg);
+      law.stature_mean_m = stature.mean;
+      law.stature_sd_m = stature.sd;
+      law.mass_log_mean = mass.log_mean;
+      law.mass_log_sd = mass.log_sd;
+    } catch (const std::invalid_argument& e) {
+      in.fail(node["set"], e.what());
+    }
+    law.correlation = models::kAssumedStatureMassCorrelation;
+    if (node["stature_mass_correlation"])
+      law.correlation =
+          in.number_in(node["stature_mass_correlation"], "stature_mass_correlation", -0.99, 0.99);
+    return law;
+  }
+  in.require_map(node, what, {"stature_m", "mass_kg"});
+  law.stature_mean_m = in.number_in(in.required(node, "stature_m"), "stature_m", 0.5, 2.5);
+  law.mass_log_mean = std::log(in.number_in(in.required(node, "mass_kg"), "mass_kg", 20.0, 250.0));
+  return law;
+}
+
+// population.strength_correlation: {actions: [names], matrix: [[rows]]}, checked entry by entry and
+// for positive definiteness (a Cholesky factor must exist to sample it).
+StrengthCorrelation parse_strength_correlation(const YamlInput& in, const YAML::Node& node) {
+  const std::string what = "population.strength_correlation";
+  in.require_map(node, what, {"actions", "matrix"});
+  StrengthCorrelation c;
+  const YAML::Node actions = in.required(node, "actions");
+  if (!actions.IsSequence() || actions.size() < 2)
+    in.fail(actions, what + ".actions: expected a list of at least two joint actions");
+  for (const YAML::Node& a : actions) {
+    const std::string name = in.text(a, what + ".actions");
+    try {
+      (void)models::parse_joint_action(name);
+    } catch (const std::invalid_argument& e) {
+      in.fail(a, e.what());
+    }
+    if (std::find(c.actions.begin(), c.actions.end(), name) != c.actions.end())
+      in.fail(a, what + ".actions: '" + name + "' is listed twice");
+    c.actions.push_back(name);
+  }
+  const YAML::Node matrix = in.required(node, "matrix");
+  const std::size_t n = c.actions.size();
+  if (!matrix.IsSequence() || matrix.size() != n)
+    in.fail(matrix, what + ".matrix: expected " + std::to_string(n) + " rows, one per action");
+  Eigen::MatrixXd r(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const YAML::Node row = matrix[i];
+    if (!row.IsSequence() || row.size() != n)
+      in.fail(row, what + ".matrix: expected row " + std::to_string(i + 1) + " to hold " + std::to_string(n) +
+                       " correlations");
+    std::vector<double>& values = c.matrix.emplace_back();
+    for (std::size_t j = 0; j < n; ++j) {
+      values.push_back(in.number_in(row[j], what + ".matrix", -1.0, 1.0));
+      r(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = values.back();
+    }
+  }
+  try {
+    (void)distributions::CorrelatedNormals(r);
+  } catch (const std::invalid_argument& e) {
+    in.fail(matrix, what + ": " + e.what());
+  }
+  return c;
+}
+
+// Every action of the correlation must be one a joint of the study samples.
+void check_correlated_actions_sampled(const YamlInput& in, const YAML::Node& population,
+                                      const PopulationSpec& p, const std::vector<OutcomeJointSpec>& joints) {
+  for (std::size_t i = 0; i < p.strength_correlation.actions.size(); ++i) {
+    const std::string& action = p.strength_correlation.actions[i];
+    const bool sampled = std::any_of(joints.begin(), joints.end(),
+                                     [&](const OutcomeJointSpec& j) { return j.strength.action == action; });
+    if (!sampled)
+      in.fail(
+          population["strength_correlation"]["actions"][i],
+          "population.strength_correlation: no joint of the study has the strength action '" + action + "'");
+  }
+}
+
+PopulationSpec parse_population(const YamlInput& in, const YAML::Node& node) {
+  in.require_map(node, "population",
+                 {"female_fraction", "male", "female", "reference_body", "strength_correlation"});
+  PopulationSpec p;
+  if (node["female_fraction"])
+    p.female_fraction = in.number_in(node["female_fraction"], "female_fraction", 0.0, 1.0);
+  if (p.female_fraction < 1.0)
+    p.male = parse_anthropometry(in, in.required(node, "male"), "population.male", models::Sex::male);
+  if (p.female_fraction > 0.0)
+    p.female = parse_anthropometry(in, in.required(node, "female"), "population.female", models::Sex::female);
+  const YAML::Node ref = in.required(node, "reference_body");
+  in.require_map(ref, "population.reference_body", {"stature_m", "mass_kg"});
+  p.reference_stature_m = in.number_in(in.required(ref, "stature_m"), "stature_m", 0.5, 2.5);
+  p.reference_mass_kg = in.number_in(in.required(ref, "mass_kg"), "mass_kg", 20.0, 250.0);
+  if (node["strength_correlation"])
+    p.strength_correlation = parse_strength_correlation(in, node["strength_correlation"]);
+  return p;
+}
+
+StrengthSpec parse_strength(const YamlInput& in, const YAML::Node& node, bool has_women) {
+  in.require_map(node, "strength", {"model", "action", "relative_load_at_mean", "cv", "female_ratio"});
+  StrengthSpec s;
+  s.model = in.text(in.required(node, "model"), "strength.model");
+  s.action = in.text(in.required(node, "action"), "strength.action");
+  // Only the calibrated profile ships: Chaffin's (1999) equations could not be confirmed (README).
+  if (s.model != "calibrated")
+    in.fail(node["model"], "unknown strength model '" + s.model + "'; expected calibrated");
+  s.relative_load_at_mean =
+      in.number_in(in.required(node, "relative_load_at_mean"), "relative_load_at_mean", 1e-6, 1.0);
+  s.cv = in.number_in(in.required(node, "cv"), "cv", 0.0, 0.5);
+  if (has_women) s.female_ratio = in.number_in(in.required(node, "female_ratio"), "female_ratio", 0.1, 1.5);
+  return s;
+}
+
+FatigueResistanceLaw parse_resistance(const YamlInput& in, const YAML::Node& node, const std::string& group,
+                                      const YAML::Node& group_node) {
+  FatigueResistanceLaw law;
+  if (!node) {
+    // The paper's table "Fatigue resistance m̄ for different muscle groups" is the default.
+    try {
+      const models::FatigueResistance r =
+          models::default_fatigue_resistance(models::parse_muscle_group(group));
+      law.mean_min = r.mean_min;
+      law.sd_min = r.sd_min;
+    } catch (const std::invalid_argument& e) {
+      in.fail(group_node, e.what());
+    }
+    return law;
+  }
+  in.require_map(node, "fatigue_resistance_min", {"mean", "sd", "lower", "upper"});
+  law.mean_min = in.positive(in.required(node, "mean"), "fatigue_resistance_min.mean");
+  law.sd_min = in.number_in(in.required(node, "sd"), "fatigue_resistance_min.sd", 0.0, 100.0);
+  if (node["lower"])
+    law.lower_min = in.number_in(node["lower"], "fatigue_resistance_min.lower", 0.0, law.mean_min);
+  if (node["upper"])
+    law.upper_min = in.number_in(node["upper"], "fatigue_resistance_min.upper", law.mean_min, kInfinity);
+  return law;
+}
+
+std::vector<OutcomeJointSpec> parse_joints(const YamlInput& in, const YAML::Node& node, bool has_women) {
+  if (!node.IsSequence() || node.size() == 0) in.fail(node, "expected joints to be a non-empty list");
+  std::vector<OutcomeJointSpec> joints;
+  for (const YAML::Node& j : node) {
+    in.require_map(j, "a joint",
+                   {"label", "joint", "muscle_group", "strength", "fatigue_resistance_min", "fatigue_model"});
+    OutcomeJointSpec spec;
+    spec.label = in.text(in.required(j, "label"), "label");
+    spec.joint_name = in.text(in.required(j, "joint"), "joint");
+    const YAML::Node group = in.required(j, "muscle_group");
+    spec.muscle_group = in.text(group, "muscle_group");
+    spec.strength = parse_strength(in, in.required(j, "strength"), has_women);
+    spec.resistance = parse_resistance(in, j["fatigue_resistance_min"], spec.muscle_group, group);
+    if (const YAML::Node model = j["fatigue_model"]) {
+      spec.fatigue_model = in.text(model, "fatigue_model");
+      const auto& names = models::kFatigueModelNames;
+      if (std::find(names.begin(), names.end(), spec.fatigue_model) == names.end()) {
+        std::string valid;
+        for (std::string_view n : names) valid += (valid.empty() ? "" : ", ") + std::string(n);
+        in.fail(model, "unknown fatigue model '" + spec.fatigue_model + "'; expected one of: " + valid);
+      }
+    }
+    for (const OutcomeJointSpec& earlier : joints)
+      if (earlier.label == spec.label) in.fail(j["label"], "duplicate joint label '" + spec.label + "'");
+    joints.push_back(std::move(spec));
+  }
+  return joints;
+}
+
+std::vector<double> parse_sigmas(const YamlInput& in, const YAML::Node& node, const std::string& what) {
+  if (!node.IsSequence() || node.size() == 0)
+    in.fail(node, "expected " + what + " to be a non-empty list of numbers");
+  std::vector<double> values;
+  for (const YAML::Node& v : node) values.push_back(in.number_in(v, what, -4.0, 4.0));
+  return values;
+}
+
+GridSpec parse_grid(const YamlInput& in, const YAML::Node& node) {
+  GridSpec g;
+  if (!node) return g;
+  in.require_map(node, "grid", {"strength_sigmas", "met_resistance_sigmas", "reduction_resistance_sigmas"});
+  if (node["strength_sigmas"])
+    g.strength_sigmas = parse_sigmas(in, node["strength_sigmas"], "strength_sigmas");
+  if (node["met_resistance_sigmas"])
+    g.met_resistance_sigmas = parse_sigmas(in, node["met_resistance_sigmas"], "met_resistance_sigmas");
+  if (node["reduction_resistance_sigmas"])
+    g.reduction_resistance_sigmas =
+        parse_sigmas(in, node["reduction_resistance_sigmas"], "reduction_resistance_sigmas");
+  return g;
+}
+
+ValidationSpec parse_validation(const YamlInput& in, const YAML::Node& node,
+                                const std::vector<OutcomeJointSpec>& joints) {
+  in.require_map(node, "validation", {"joint", "cohort_size", "cohorts", "measured"});
+  ValidationSpec v;
+  const YAML::Node joint = in.required(node, "joint");
+  v.joint = in.text(joint, "validation.joint");
+  if (std::none_of(joints.begin(), joints.end(),
+                   [&](const OutcomeJointSpec& j) { return j.label == v.joint; }))
+    in.fail(joint, "validation.joint '" + v.joint + "' is not the label of one of the study's joints");
+  v.cohort_size = in.count(in.required(node, "cohort_size"), "cohort_size", 2, 1'000'000);
+  v.cohorts = in.count(in.required(node, "cohorts"), "cohorts", 1, 100'000'000);
+  const YAML::Node m = in.required(node, "measured");
+  in.require_map(
+      m, "validation.measured",
+      {"source", "reduction_mean", "reduction_sd", "reduction_min", "reduction_max", "not_sustaining"});
+  v.measured.source = in.text(in.required(m, "source"), "measured.source");
+  v.measured.reduction_mean = in.number_in(in.required(m, "reduction_mean"), "reduction_mean", 0.0, 1.0);
+  v.measured.reduction_sd = in.number_in(in.required(m, "reduction_sd"), "reduction_sd", 0.0, 1.0);
+  v.measured.reduction_min = in.number_in(in.required(m, "reduction_min"), "reduction_min", 0.0, 1.0);
+  v.measured.reduction_max =
+      in.number_in(in.required(m, "reduction_max"), "reduction_max", v.measured.reduction_min, 1.0);
+  v.measured.not_sustaining = in.count(in.required(m, "not_sustaining"), "not_sustaining", 0, v.cohort_size);
+  return v;
+}
+
+TaskSpec parse_task(const YamlInput& in, const YAML::Node& node) {
+  in.require_map(node, "task", {"duration_s", "reporting_interval_s", "state", "schedule"});
+  TaskSpec t;
+  t.duration_s = in.number_in(in.required(node, "duration_s"), "duration_s", 1e-3, kMaxDurationS);
+  t.reporting_interval_s =
+      in.number_in(in.required(node, "reporting_interval_s"), "reporting_interval_s", 1e-3, t.duration_s);
+  t.state = parse_task_state(in.required(node, "state"), in.file_name());
+  if (const YAML::Node schedule = node["schedule"]) {
+    in.require_map(schedule, "task.schedule", {"work_s", "rest_s"});
+    WorkRestSchedule w;
+    w.work_s = in.number_in(in.required(schedule, "work_s"), "work_s", 1e-3, t.duration_s);
+    w.rest_s = in.number_in(in.required(schedule, "rest_s"), "rest_s", 0.0, kMaxDurationS);
+    t.schedule = w;
+  }
+  return t;
+}
+
+}  // namespace
+
+Study parse_study(const std::string& text, const std::string& source) {
+  const YamlInput in(source);
+  const YAML::Node root = parse_yaml(text, source);
+  in.require_map(
+      root, "the study",
+      {"name", "description", "task", "population", "joints", "grid", "workers", "seed", "validation"});
+  Study s;
+  s.source = source;
+  s.name = in.text(in.required(root, "name"), "name");
+  if (root["description"]) s.description = in.text(root["description"], "description");
+  s.task = parse_task(in, in.required(root, "task"));
+  s.population = parse_population(in, in.required(root, "population"));
+  s.joints = parse_joints(in, in.required(root, "joints"), s.population.female_fraction > 0.0);
+  check_correlated_actions_sampled(in, root["population"], s.population, s.joints);
+  s.grid = parse_grid(in, root["grid"]);
+  s.workers = in.count(in.required(root, "workers"), "workers", 1, kMaxWorkers);
+  s.seed = in.count(in.required(root, "seed"), "seed", 0, std::numeric_limits<std::uint64_t>::max());
+  if (root["validation"]) s.validation = parse_validation(in, root["validation"], s.joints);
+  return s;
+}
+
+Study load_study_file(const std::string& path) { return parse_study(read_text_file(path), path); }
+
+}  // namespace ergopop::studies
+
+namespace ergopop::studies {
+
+Study resolve_study(const std::string& file_or_name) {
+  if (std::filesystem::exists(file_or_name)) return load_study_file(file_or_name);
+  std::string names;
+  for (const BuiltinStudy& builtin : builtin_studies()) {
+    if (builtin.name == file_or_name)
+      return parse_study(std::string(builtin.yaml), "built-in:" + file_or_name);
+    names += (names.empty() ? "" : ", ") + std::string(builtin.name);
+  }
+  throw std::invalid_argument(file_or_name + ": no such study file, and not a built-in study (" + names +
+                              ")");
+}
+
+}  // namespace ergopop::studies

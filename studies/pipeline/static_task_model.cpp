@@ -1,0 +1,70 @@
+#include "studies/pipeline/static_task_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "models/joint_table.hpp"
+#include "models/strength_profile.hpp"
+
+namespace ergopop::studies {
+
+namespace {
+
+// Position of `value` in `values`, appending it if new.
+template <class T>
+std::size_t slot_of(std::vector<T>& values, T value) {
+  const auto it = std::find(values.begin(), values.end(), value);
+  if (it != values.end()) return static_cast<std::size_t>(it - values.begin());
+  values.push_back(value);
+  return values.size() - 1;
+}
+
+}  // namespace
+
+StaticTaskModel::StaticTaskModel(const Study& study) {
+  if (study.joints.size() > kMaxReportedJoints)
+    throw std::invalid_argument("a study reports at most " + std::to_string(kMaxReportedJoints) +
+                                " joints, got " + std::to_string(study.joints.size()));
+  const models::JointVector q = models::q_from_anatomical(study.task.state.angle_rad);
+  const models::StaticTorqueBasis basis(q, study.task.state.loads);
+  // Torques in the anatomical sense of each joint (positive = the torque a flexion moment makes).
+  const models::JointVector a = models::anatomical_torque(basis.gravity_per_m_kg());
+  const models::JointVector b = models::anatomical_torque(basis.force_per_m());
+  const models::JointVector c = models::anatomical_torque(basis.moment());
+  const PopulationSpec& population = study.population;
+
+  for (const OutcomeJointSpec& spec : study.joints) {
+    ReportedJoint joint;
+    joint.label = spec.label;
+    joint.joint = models::joint_index(spec.joint_name);
+    const models::JointAction action = models::parse_joint_action(spec.strength.action);
+    joint.action_slot = slot_of(actions_, action);
+    const std::size_t group_slot = slot_of(groups_, models::parse_muscle_group(spec.muscle_group));
+    if (group_slot == resistance_laws_.size()) {
+      resistance_laws_.push_back(spec.resistance);
+    } else if (resistance_laws_[group_slot].mean_min != spec.resistance.mean_min ||
+               resistance_laws_[group_slot].sd_min != spec.resistance.sd_min) {
+      throw std::invalid_argument("joint '" + spec.label + "' gives muscle group '" + spec.muscle_group +
+                                  "' a different fatigue-resistance law than an earlier joint of that group");
+    }
+    joint.group_slot = group_slot;
+    joint.torque_per_m_kg = a(joint.joint);
+    joint.torque_per_m = b(joint.joint);
+    joint.torque_constant_nm = c(joint.joint);
+    joint.reference_torque_nm = joint.torque_nm(population.reference_stature_m, population.reference_mass_kg);
+
+    // Calibrated profile: S such that the reference worker's |τ|/S is the study's target.
+    models::CalibratedStrengthProfile profile;
+    const double male_mean_nm =
+        models::calibrated_mean_nm(joint.reference_torque_nm, spec.strength.relative_load_at_mean);
+    profile.set(action, models::Sex::male, {male_mean_nm, spec.strength.cv});
+    profile.set(action, models::Sex::female, {male_mean_nm * spec.strength.female_ratio, spec.strength.cv});
+    for (models::Sex sex : {models::Sex::male, models::Sex::female})
+      joint.strength[models::sex_index(sex)] = profile.strength(action, models::StrengthPosture{}, sex);
+    strength_provenance_ = std::string(profile.provenance());
+    joints_.push_back(std::move(joint));
+  }
+}
+
+}  // namespace ergopop::studies

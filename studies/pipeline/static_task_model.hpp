@@ -1,0 +1,62 @@
+#pragma once
+// Everything about a study's static task that does not depend on the worker, computed once per
+// study: the torque basis of each reported joint (τ = H·(M·a + b) + c, models/static_torque_basis.hpp),
+// the population strength of its joint action by sex, its muscle group's fatigue-resistance law.
+// The per-worker loop then costs a few multiply-adds per joint (docs/architecture.md,
+// "The per-worker loop allocates nothing").
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "models/fatigue_resistance.hpp"
+#include "models/joint_strength.hpp"
+#include "models/sex.hpp"
+#include "models/static_torque_basis.hpp"
+#include "studies/input/study.hpp"
+
+namespace ergopop::studies {
+
+// Upper bound on reported joints, muscle groups and strength actions per study, so that a worker's
+// draws live in fixed-size arrays (no allocation in the per-worker loop).
+inline constexpr std::size_t kMaxReportedJoints = 8;
+
+struct ReportedJoint {
+  std::string label;
+  int joint = 0;                // index in the paper's Table 1
+  std::size_t action_slot = 0;  // which of the study's distinct strength actions (shared z-score)
+  std::size_t group_slot = 0;   // which of the study's distinct muscle groups (shared m)
+  // τ(H, M) = H·(M·a + b) + c for this joint, N·m, anatomical sense.
+  double torque_per_m_kg = 0.0;
+  double torque_per_m = 0.0;
+  double torque_constant_nm = 0.0;
+  double reference_torque_nm = 0.0;  // at the study's reference body
+  std::array<models::StrengthEstimate, models::kSexCount> strength{};
+  [[nodiscard]] double torque_nm(double stature_m, double mass_kg) const {
+    return stature_m * (mass_kg * torque_per_m_kg + torque_per_m) + torque_constant_nm;
+  }
+};
+
+class StaticTaskModel {
+ public:
+  // Throws std::invalid_argument on unknown joint names or strength actions, on more than
+  // kMaxReportedJoints joints, or on a calibrated joint whose reference torque is zero.
+  explicit StaticTaskModel(const Study& study);
+
+  [[nodiscard]] const std::vector<ReportedJoint>& joints() const { return joints_; }
+  // The study's distinct muscle groups, in order of first appearance, and their laws.
+  [[nodiscard]] const std::vector<FatigueResistanceLaw>& resistance_laws() const { return resistance_laws_; }
+  // The study's distinct strength actions and muscle groups, indexed by action_slot / group_slot.
+  [[nodiscard]] const std::vector<models::JointAction>& actions() const { return actions_; }
+  [[nodiscard]] const std::vector<models::MuscleGroup>& groups() const { return groups_; }
+  [[nodiscard]] const std::string& strength_provenance() const { return strength_provenance_; }
+
+ private:
+  std::vector<ReportedJoint> joints_;
+  std::vector<FatigueResistanceLaw> resistance_laws_;
+  std::vector<models::JointAction> actions_;
+  std::vector<models::MuscleGroup> groups_;
+  std::string strength_provenance_;
+};
+
+}  // namespace ergopop::studies

@@ -1,0 +1,19 @@
+#pragma once
+// The outcome of `ergopop run`: the resolved study, the paper's percentile grid and the Monte
+// Carlo population (rendered by reports/run_report.hpp).
+#include <string>
+
+#include "studies/runs/percentile_grid.hpp"
+#include "studies/runs/population_summary.hpp"
+#include "studies/input/study.hpp"
+
+namespace ergopop::studies {
+
+struct RunResult {
+  Study study;  // as resolved: workers and seed after command-line overrides
+  std::string strength_provenance;
+  PercentileGrid grid;
+  PopulationSummary population;
+};
+
+}  // namespace ergopop::studies
