@@ -1,14 +1,15 @@
-// Cost of the general fatigue path (studies/runs/scheduled_population.hpp): the drilling work-rest study
-// (drill 30 s, rest 10 s, "ma_recovery" closed forms per worker) at 1 and 2 threads, and the one-off 3CC
-// table a "three_compartment_r" joint integrates per study (studies/pipeline/joint_fatigue_evaluator.hpp).
+// Cost of the general fatigue path (the load-history evaluator of studies/pipeline/population_evaluator.hpp):
+// the drilling work-rest study (drill 30 s, rest 10 s, "ma_recovery" closed forms per worker) at 1 and 2
+// threads, and the one-off 3CC table a "three_compartment_r" joint integrates per study
+// (studies/pipeline/joint_fatigue_evaluator.hpp).
 #include <benchmark/benchmark.h>
 
 #include "benchmarks/bench_support.hpp"
 
+#include "studies/input/study_parser.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/runs/percentile_grid.hpp"
-#include "studies/runs/scheduled_population.hpp"
-#include "studies/input/study_parser.hpp"
+#include "studies/runs/population_run.hpp"
 
 namespace {
 
@@ -16,11 +17,12 @@ void BM_DrillingWorkRestPopulation(benchmark::State& state) {
   const ergopop::studies::Study study = ergopop::studies::resolve_study("drilling_work_rest");
   const ergopop::studies::StaticTaskModel model(study);
   const auto evaluators = ergopop::studies::make_joint_fatigue_evaluators(study, model);
+  const ergopop::studies::PopulationEvaluator evaluator(model, evaluators);
   const auto workers = static_cast<std::uint64_t>(state.range(0));
   const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(1));
   for (auto _ : state) {
     ergopop::studies::PopulationSummary summary =
-        ergopop::studies::run_scheduled_population(study, model, evaluators, workers, options);
+        ergopop::studies::run_population(study, evaluator, workers, options);
     benchmark::DoNotOptimize(summary);
   }
   ergopop::benchmarks::set_worker_counters(state, workers);

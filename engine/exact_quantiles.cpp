@@ -1,5 +1,7 @@
 #include "engine/exact_quantiles.hpp"
 
+#include "engine/type7_quantiles.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,15 +14,8 @@ double sorted_quantile(std::span<const double> sorted, double p) {
   if (!(p >= 0.0 && p <= 1.0)) {
     throw std::invalid_argument("quantile: expected a probability in [0, 1], got " + std::to_string(p));
   }
-  const double h = static_cast<double>(sorted.size() - 1) * p;
-  const double floor_h = std::floor(h);
-  const auto index = static_cast<std::size_t>(floor_h);
-  const double fraction = h - floor_h;
-  const double low = sorted[index];
-  // fraction == 0 also covers the last value; equal neighbours and −∞ avoid ∞ − ∞.
-  if (fraction == 0.0 || index + 1 == sorted.size() || sorted[index + 1] == low || std::isinf(low))
-    return low;
-  return low + fraction * (sorted[index + 1] - low);
+  const Type7Point point = type7_point(sorted.size(), p);
+  return type7_interpolate(sorted[point.low_rank], sorted[point.high_rank], point.fraction);
 }
 
 void ExactQuantiles::merge(const ExactQuantiles& other) {

@@ -1,11 +1,6 @@
 #pragma once
-// Exact sample quantiles of values that fit in memory.
-//
-// Definition: Hyndman & Fan (1996, The American Statistician 50:361) type 7, the default of R's
-// quantile() and NumPy's percentile(): with the n values sorted x_0 ≤ … ≤ x_{n−1} and h = (n − 1)·p,
-//   Q(p) = x_⌊h⌋ + (h − ⌊h⌋)·(x_⌊h⌋+1 − x_⌊h⌋),
-// so Q(0) is the minimum, Q(1) the maximum, and Q interpolates linearly between order statistics.
-// Infinite values (e.g. an endurance time that never ends) are allowed and sort last; NaN is not.
+// Exact sample quantiles of values that fit in memory, by sorting: Hyndman & Fan type 7 with the one rule
+// for infinite values of engine/type7_quantiles.hpp. NaN is not a value.
 #include <cstddef>
 #include <span>
 #include <vector>

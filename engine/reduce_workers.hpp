@@ -30,11 +30,11 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
-#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "engine/progress_bar.hpp"
 #include "engine/run_options.hpp"
+#include "engine/task_arena.hpp"
 
 namespace ergopop::engine {
 
@@ -52,9 +52,7 @@ std::invoke_result_t<MakeAccumulator&> reduce_blocks(std::uint64_t worker_count,
   if (blocks == 0) return result;
 
   ProgressBar progress(blocks, options.show_progress);
-  const int concurrency =
-      options.threads == 0 ? tbb::task_arena::automatic : static_cast<int>(options.threads);
-  tbb::task_arena arena(concurrency);
+  tbb::task_arena arena = make_task_arena(options);
   const std::uint64_t wave_size = blocks < kBlocksPerWave ? blocks : kBlocksPerWave;
   // Two wave buffers: while the blocks of wave w fill one, a task folds wave w − 1 from the other.
   std::vector<std::optional<Accumulator>> waves[2] = {std::vector<std::optional<Accumulator>>(wave_size),

@@ -21,14 +21,19 @@ struct JointOutcome {
   double decay_rate_per_s = 0.0;  // f / (60 m): HS(t)/HS_max = exp(−rate·t)
 };
 
-inline JointOutcome evaluate_joint(const ReportedJoint& joint, const WorkerDraws& worker) noexcept {
+// f = |τ|/S of the worker at the joint. A strength of 0 (the normal law's far lower tail) makes f
+// infinite: the load cannot be held.
+inline double relative_load(const ReportedJoint& joint, const WorkerDraws& worker) noexcept {
   const double torque_nm = std::abs(joint.torque_nm(worker.stature_m, worker.mass_kg));
   const double strength_nm = models::strength_at_percentile(joint.strength[models::sex_index(worker.sex)],
                                                             worker.strength_z[joint.action_slot]);
+  return strength_nm > 0.0 ? torque_nm / strength_nm : std::numeric_limits<double>::infinity();
+}
+
+inline JointOutcome evaluate_joint(const ReportedJoint& joint, const WorkerDraws& worker) noexcept {
   const double m_min = worker.resistance_min[joint.group_slot];
   JointOutcome out;
-  // A strength of 0 (the normal law's far lower tail) makes f infinite: the load cannot be held.
-  out.relative_load = strength_nm > 0.0 ? torque_nm / strength_nm : std::numeric_limits<double>::infinity();
+  out.relative_load = relative_load(joint, worker);
   out.decay_rate_per_s = out.relative_load / (m_min * models::ma::kSecondsPerMinute);
   // Eq. 3; f ≥ 1 cannot be held at all (MET 0); f = 0 gives +inf.
   out.met_s =

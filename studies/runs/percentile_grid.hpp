@@ -4,17 +4,18 @@
 // "Normalized shoulder joint strength", "Normalized torque strength reduction"), evaluated with
 // the Ma model's closed forms (eq. 2-3) from the same torques and strengths as the population. Under a
 // work-rest schedule or a joint's fatigue_model other than "ma", the same cells come from that model
-// (studies/pipeline/joint_fatigue_evaluator.hpp): MET is the endurance under the schedule (∞ when not exhausted
-// within the horizon), the reduction at T includes the recovery, HS(t)/HS_max is the model's capacity.
+// (studies/pipeline/joint_fatigue_evaluator.hpp): MET is the endurance under the schedule (∞ when not
+// exhausted within the horizon), the reduction at T includes the recovery, HS(t)/HS_max is the model's
+// capacity.
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "models/human_status.hpp"
-#include "studies/pipeline/static_task_model.hpp"
 #include "studies/input/reporting_times.hpp"
 #include "studies/input/study.hpp"
+#include "studies/pipeline/static_task_model.hpp"
 
 namespace ergopop::studies {
 

@@ -1,43 +1,32 @@
 #include "studies/runs/population_run.hpp"
 
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
-#include "engine/bucket_select.hpp"
 #include "engine/outcome_buffer.hpp"
 #include "engine/quantile_sketch.hpp"
 #include "engine/reduce_workers.hpp"
-#include "engine/shifted_sums.hpp"
-#include "studies/runs/percentile_grid.hpp"
-#include "studies/pipeline/worker_outcome.hpp"
-#include "studies/pipeline/worker_sampler.hpp"
+#include "engine/task_arena.hpp"
+#include "engine/type7_quantiles.hpp"
+#include "studies/input/reporting_times.hpp"
+#include "studies/pipeline/joint_fatigue_evaluator.hpp"
+#include "studies/pipeline/population_workspace.hpp"
+#include "studies/runs/joint_tally.hpp"
 
 namespace ergopop::studies {
 
 namespace {
 
-// Per joint, what every block accumulates whatever the quantile method.
-struct JointMoments {
-  engine::RunningStats met_s;
-  // HS(T)/HS_max = exp(−rate·T) of the sustaining workers; their reduction at T is 1 − that, so its
-  // moments follow (fill_reduction_moments) without an expm1 per worker. exp is about a third of
-  // expm1's cost here; the price is an absolute rounding error ~1e-16 in the reduction (a relative
-  // one only for reductions far below any reported digit).
-  engine::RunningStats capacity_at_end;
-  std::uint64_t not_sustaining = 0;
-  std::vector<std::uint64_t> exhausted;  // per reporting time t: workers with MET < t
-};
-
-// Per joint, the sketches used beyond kExactQuantileWorkerLimit: MET, the decay rate of every
-// worker (HS(t) is a decreasing function of it) and of the sustaining workers (reduction at T is
-// an increasing one).
+// Per joint, the sketches used beyond kExactQuantileWorkerLimit (closed form): MET, the decay rate of every
+// worker (HS(t) is a decreasing function of it) and of the sustaining workers (reduction at T is an
+// increasing one).
 struct JointSketches {
   explicit JointSketches(std::uint64_t expected)
       : met_s(engine::kDefaultSketchCapacity, expected),
@@ -48,24 +37,12 @@ struct JointSketches {
   engine::QuantileSketch sustained_rate;
 };
 
-// A block's division-free sums (engine/shifted_sums.hpp), turned into its JointMoments at the block's end.
-struct BlockSums {
-  engine::ShiftedSums met_s;
-  engine::ShiftedSums capacity_at_end;
-};
-
-struct BlockAccumulator {
-  std::vector<JointMoments> moments;
+struct BlockTally {
+  std::vector<JointTally> joints;
   std::vector<JointSketches> sketches;  // empty in exact mode
 
-  void merge(const BlockAccumulator& other) {
-    for (std::size_t j = 0; j < moments.size(); ++j) {
-      moments[j].met_s.merge(other.moments[j].met_s);
-      moments[j].capacity_at_end.merge(other.moments[j].capacity_at_end);
-      moments[j].not_sustaining += other.moments[j].not_sustaining;
-      for (std::size_t t = 0; t < moments[j].exhausted.size(); ++t)
-        moments[j].exhausted[t] += other.moments[j].exhausted[t];
-    }
+  void merge(const BlockTally& other) {
+    for (std::size_t j = 0; j < joints.size(); ++j) joints[j].merge(other.joints[j]);
     for (std::size_t j = 0; j < sketches.size(); ++j) {
       sketches[j].met_s.merge(other.sketches[j].met_s);
       sketches[j].rate.merge(other.sketches[j].rate);
@@ -74,61 +51,24 @@ struct BlockAccumulator {
   }
 };
 
-// The order statistics that type-7 quantiles (Hyndman & Fan 1996) at kReportPercentiles need, of
-// the `count` values at sorted ranks first_rank … first_rank + count − 1 of `values` (a subset that
-// sorts contiguously), found by bucketed selection (engine/bucket_select.hpp) rather than a sort.
-class OrderStatistics {
- public:
-  OrderStatistics(std::span<const double> values, std::size_t first_rank, std::size_t count, bool mirrored,
-                  engine::SelectOrder order)
-      : n_(count) {
-    std::vector<std::size_t> ranks;
-    for (double p : engine::kReportPercentiles) {
-      const std::size_t lo = low_rank(p);
-      ranks.push_back(lo);
-      ranks.push_back(std::min(lo + 1, n_ - 1));
-    }
-    for (std::size_t& r : ranks) r = first_rank + (mirrored ? n_ - 1 - r : r);
-    values_ = engine::bucket_order_statistics(values, ranks, order);
-  }
-
-  // Type-7 quantile of transform(x), transform monotone (decreasing iff `mirrored`): the order
-  // statistics of transform(x) are the transformed order statistics, mirrored when the transform
-  // decreases, so this equals the type-7 quantile of the transformed values exactly.
-  template <class Transform>
-  [[nodiscard]] PercentileValues percentiles(Transform transform) const {
-    PercentileValues out{};
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      const double h = static_cast<double>(n_ - 1) * engine::kReportPercentiles[i];
-      const double a = transform(values_[2 * i]);
-      const double b = transform(values_[2 * i + 1]);
-      out[i] = b == a ? a : a + (h - std::floor(h)) * (b - a);
-    }
-    return out;
-  }
-
- private:
-  [[nodiscard]] std::size_t low_rank(double p) const {
-    return static_cast<std::size_t>(std::floor(static_cast<double>(n_ - 1) * p));
-  }
-  std::size_t n_;
-  std::vector<double> values_;  // per percentile: the values at the two ranks its interpolation uses
-};
-
-// Per joint in exact mode: every worker's MET, and its decay rate signed by whether it sustains the
-// task (+rate if MET ≥ T, −rate otherwise; a non-sustaining rate is > 0, so the sign is never lost),
-// at the worker's own index, so the content does not depend on which thread evaluated it. The HS(t)
-// percentiles order the magnitudes (every worker); the reduction percentiles the non-negative values,
-// which sort after the non-sustaining workers' negative ones. Uninitialised huge-page buffers
-// (engine/outcome_buffer.hpp): the parallel loop writes every element first.
-struct JointOutcomeArrays {
-  explicit JointOutcomeArrays(std::uint64_t workers) : met_s(workers), signed_rate(workers) {}
+// Every worker's outcome at one joint, at the worker's own index, so the content does not depend on which
+// thread evaluated it. Uninitialised huge-page buffers (engine/outcome_buffer.hpp): the parallel loop
+// writes every element first.
+//   closed form       met_s, and the decay rate signed by whether the worker sustains the task (+rate if
+//                     MET ≥ T, −rate otherwise; a non-sustaining rate is > 0, so the sign is never lost):
+//                     the HS(t) percentiles order the magnitudes (every worker), the reduction percentiles
+//                     the non-negative values, which sort after the non-sustaining workers' negative ones.
+//   load history      met_s, and the capacity at reporting time t of worker i at [t·N + i].
+struct StoredJointOutcomes {
+  StoredJointOutcomes(std::uint64_t workers, std::size_t per_worker)
+      : met_s(workers), curve(workers * per_worker) {}
   engine::OutcomeBuffer met_s;
-  engine::OutcomeBuffer signed_rate;
+  engine::OutcomeBuffer curve;
 };
 
 template <class Transform>
-PercentileValues percentiles_of(const engine::QuantileSketch& sketch, bool decreasing, Transform transform) {
+PercentileValues sketch_percentiles(const engine::QuantileSketch& sketch, bool decreasing,
+                                    Transform transform) {
   PercentileValues out{};
   for (std::size_t i = 0; i < out.size(); ++i) {
     const double p = engine::kReportPercentiles[i];
@@ -137,71 +77,75 @@ PercentileValues percentiles_of(const engine::QuantileSketch& sketch, bool decre
   return out;
 }
 
-// The moments of 1 − c from those of c: mean and bounds mirror, the SD is unchanged.
-void fill_reduction_moments(DistributionSummary& d, const engine::RunningStats& capacity) {
-  d.count = capacity.count();
-  if (d.count == 0) return;
-  d.mean = 1.0 - capacity.mean();
-  d.sd = capacity.sd();
-  d.min = 1.0 - capacity.max();
-  d.max = 1.0 - capacity.min();
-  if (d.count >= 2 && std::isfinite(d.sd)) {
-    const engine::ConfidenceInterval c = engine::mean_confidence_interval(capacity);
-    d.mean_ci95 = {1.0 - c.upper, 1.0 - c.lower};
+class PopulationRun {
+ public:
+  PopulationRun(const Study& study, const PopulationEvaluator& evaluator, std::uint64_t workers,
+                const engine::RunOptions& options)
+      : evaluator_(evaluator),
+        sampler_(study, evaluator.model()),
+        options_(options),
+        workers_(workers),
+        seed_(study.seed),
+        duration_s_(study.task.duration_s),
+        times_(reporting_times(study.task)),
+        closed_form_(evaluator.form() == OutcomeForm::decay_rate),
+        exact_(!closed_form_ || workers <= kExactQuantileWorkerLimit) {
+    if (exact_)
+      for (std::size_t j = 0; j < evaluator.joint_count(); ++j)
+        stored_.emplace_back(workers, closed_form_ ? 1 : times_.size());
   }
-}
 
-}  // namespace
+  PopulationSummary run() {
+    const BlockTally total = engine::reduce_blocks(
+        workers_, options_, [this] { return make_tally(); },
+        [this](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
+          if (closed_form_)
+            accumulate_closed_form(first, end, tally);
+          else
+            accumulate_load_history(first, end, tally);
+        });
+    return assemble(total, select(total));
+  }
 
-PopulationSummary run_population(const Study& study, const StaticTaskModel& model, std::uint64_t workers,
-                                 const engine::RunOptions& options) {
-  const WorkerSampler sampler(study, model);
-  const std::vector<ReportedJoint>& joints = model.joints();
-  const std::size_t joint_count = joints.size();
-  const double duration_s = study.task.duration_s;
-  const std::vector<double> times = reporting_times(study.task);
-  const bool exact = workers <= kExactQuantileWorkerLimit;
+ private:
+  // Selections per joint: closed form MET, |rate| (mirrored: HS decreases in it), sustained rate; load
+  // history the capacity at each reporting time, MET, sustained reduction.
+  [[nodiscard]] std::size_t columns() const { return closed_form_ ? 3 : times_.size() + 2; }
 
-  std::vector<JointOutcomeArrays> stored;
-  if (exact)
-    for (std::size_t j = 0; j < joint_count; ++j) stored.emplace_back(workers);
+  [[nodiscard]] BlockTally make_tally() const {
+    BlockTally tally;
+    tally.joints.assign(evaluator_.joint_count(), JointTally(times_.size()));
+    if (!exact_)
+      for (std::size_t j = 0; j < evaluator_.joint_count(); ++j)
+        tally.sketches.emplace_back(options_.block_size);
+    return tally;
+  }
 
-  const auto make = [&] {
-    BlockAccumulator acc;
-    acc.moments.resize(joint_count);
-    for (JointMoments& m : acc.moments) m.exhausted.assign(times.size(), 0);
-    if (!exact)
-      for (std::size_t j = 0; j < joint_count; ++j) acc.sketches.emplace_back(options.block_size);
-    return acc;
-  };
-  const auto per_block = [&](std::uint64_t first, std::uint64_t end, BlockAccumulator& acc) {
-    std::array<BlockSums, kMaxReportedJoints> sums{};
-    WorkerBatch batch;
-    JointOutcomeLanes lanes;
+  // The closed form, eight workers at a time.
+  void accumulate_closed_form(std::uint64_t first, std::uint64_t end, BlockTally& tally) {
+    PopulationWorkspace ws(evaluator_);
+    const std::size_t joint_count = evaluator_.joint_count();
     for (std::uint64_t batch_first = first; batch_first < end; batch_first += kWorkerBatch) {
-      sampler.draw_batch(batch_first, batch);
+      sampler_.draw_batch(batch_first, ws.batch);
       const std::size_t batch_size = std::min<std::uint64_t>(end - batch_first, kWorkerBatch);
       for (std::size_t j = 0; j < joint_count; ++j) {
-        evaluate_joint_lanes(joints[j], batch, lanes);
-        BlockSums& b = sums[j];
-        JointMoments& m = acc.moments[j];
+        evaluator_.evaluate_batch(j, ws.batch, ws.lanes);
+        JointTally& t = tally.joints[j];
         for (std::size_t l = 0; l < batch_size; ++l) {
-          const double met_s = lanes.met_s[l];
-          const double rate = lanes.decay_rate_per_s[l];
-          b.met_s.add(met_s);
-          const bool sustains = met_s >= duration_s;
-          if (sustains) {
-            b.capacity_at_end.add(std::exp(-rate * duration_s));
+          const double met_s = ws.lanes.met_s[l];
+          const double rate = ws.lanes.decay_rate_per_s[l];
+          ws.met_sums[j].add(met_s);
+          const bool sustains = met_s >= duration_s_;
+          if (sustains)
+            ws.capacity_at_end_sums[j].add(std::exp(-rate * duration_s_));
+          else
+            t.add_not_sustaining(met_s, times_);
+          if (exact_) {
+            StoredJointOutcomes& s = stored_[j];
+            s.met_s[batch_first + l] = met_s;
+            s.curve[batch_first + l] = sustains ? rate : -rate;
           } else {
-            ++m.not_sustaining;
-            for (std::size_t t = 0; t < times.size(); ++t) m.exhausted[t] += met_s < times[t] ? 1U : 0U;
-          }
-          if (exact) {
-            JointOutcomeArrays& a = stored[j];
-            a.met_s[batch_first + l] = met_s;
-            a.signed_rate[batch_first + l] = sustains ? rate : -rate;
-          } else {
-            JointSketches& s = acc.sketches[j];
+            JointSketches& s = tally.sketches[j];
             s.met_s.add(met_s);
             s.rate.add(rate);
             if (sustains) s.sustained_rate.add(rate);
@@ -210,83 +154,165 @@ PopulationSummary run_population(const Study& study, const StaticTaskModel& mode
       }
     }
     for (std::size_t j = 0; j < joint_count; ++j) {
-      acc.moments[j].met_s = sums[j].met_s.to_running_stats();
-      acc.moments[j].capacity_at_end = sums[j].capacity_at_end.to_running_stats();
+      tally.joints[j].met_s = ws.met_sums[j].to_running_stats();
+      tally.joints[j].end_outcome = ws.capacity_at_end_sums[j].to_running_stats();
     }
-    // Sort the sketches' staging runs here, in the block's own task, so that the serial block-order
-    // fold only merges sorted runs (the result is the same either way, engine/quantile_sketch.hpp).
-    for (JointSketches& s : acc.sketches) {
+    // Sort the sketches' staging runs here, in the block's own task, so that the serial block-order fold
+    // only merges sorted runs (the result is the same either way, engine/quantile_sketch.hpp).
+    for (JointSketches& s : tally.sketches) {
       s.met_s.seal();
       s.rate.seal();
       s.sustained_rate.seal();
     }
-  };
-  const BlockAccumulator total = engine::reduce_blocks(workers, options, make, per_block);
+  }
 
-  PopulationSummary summary;
-  summary.workers = workers;
-  summary.seed = study.seed;
-  summary.time_s = times;
-  const int concurrency =
-      options.threads == 0 ? tbb::task_arena::automatic : static_cast<int>(options.threads);
-  tbb::task_arena arena(concurrency);
-  // Exact mode: the three selections of every joint, in parallel (each is independent of the others
-  // and of the thread count).
-  constexpr std::size_t kSelectionsPerJoint = 3;
-  std::vector<std::optional<OrderStatistics>> order(exact ? kSelectionsPerJoint * joint_count : 0);
-  if (exact) {
+  // A load history, one worker at a time.
+  void accumulate_load_history(std::uint64_t first, std::uint64_t end, BlockTally& tally) {
+    PopulationWorkspace ws(evaluator_);
+    const std::size_t time_count = times_.size();
+    for (std::uint64_t i = first; i < end; ++i) {
+      sampler_.draw(i, ws.worker);
+      for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
+        const double endurance_s = evaluator_.evaluate_worker(j, ws.worker, ws.history, ws.capacity);
+        JointTally& t = tally.joints[j];
+        if (std::isfinite(endurance_s)) t.met_s.add(endurance_s);
+        if (endurance_s >= duration_s_)
+          t.end_outcome.add(1.0 - ws.capacity.back());
+        else
+          t.add_not_sustaining(endurance_s, times_);
+        StoredJointOutcomes& s = stored_[j];
+        s.met_s[i] = endurance_s;
+        for (std::size_t c = 0; c < time_count; ++c) s.curve[c * workers_ + i] = ws.capacity[c];
+      }
+    }
+  }
+
+  // Column c of joint j (see columns()); empty when it has no values (no worker sustains the task).
+  [[nodiscard]] std::optional<engine::Type7Selection> select_column(std::size_t j, std::size_t c,
+                                                                    std::uint64_t not_sustaining) const {
+    using engine::SelectOrder;
+    using engine::Type7Selection;
+    const StoredJointOutcomes& s = stored_[j];
+    const std::uint64_t sustaining = workers_ - not_sustaining;
+    if (closed_form_) {
+      if (c == 0) return Type7Selection(s.met_s.values(), 0, workers_, false, SelectOrder::value);
+      if (c == 1) return Type7Selection(s.curve.values(), 0, workers_, true, SelectOrder::magnitude);
+      if (sustaining == 0) return std::nullopt;
+      return Type7Selection(s.curve.values(), not_sustaining, sustaining, false, SelectOrder::value);
+    }
+    const std::size_t time_count = times_.size();
+    if (c < time_count)
+      return Type7Selection(s.curve.values().subspan(c * workers_, workers_), 0, workers_, false,
+                            SelectOrder::value);
+    if (c == time_count) return Type7Selection(s.met_s.values(), 0, workers_, false, SelectOrder::value);
+    if (sustaining == 0) return std::nullopt;
+    std::vector<double> reduction;
+    reduction.reserve(sustaining);
+    const std::span<const double> at_end = s.curve.values().subspan((time_count - 1) * workers_, workers_);
+    for (std::uint64_t i = 0; i < workers_; ++i)
+      if (s.met_s.values()[i] >= duration_s_) reduction.push_back(1.0 - at_end[i]);
+    return Type7Selection(reduction, 0, reduction.size(), false, SelectOrder::value);
+  }
+
+  // Every joint's columns, in parallel (each is independent of the others and of the thread count).
+  [[nodiscard]] std::vector<std::optional<engine::Type7Selection>> select(const BlockTally& total) const {
+    std::vector<std::optional<engine::Type7Selection>> selections;
+    if (!exact_ || workers_ == 0) return selections;
+    selections.resize(columns() * evaluator_.joint_count());
+    tbb::task_arena arena = engine::make_task_arena(options_);
     arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t k) {
-        const JointOutcomeArrays& a = stored[k / kSelectionsPerJoint];
-        const std::uint64_t not_sustaining = total.moments[k / kSelectionsPerJoint].not_sustaining;
-        using engine::SelectOrder;
-        switch (k % kSelectionsPerJoint) {
-          case 0:
-            order[k].emplace(a.met_s.values(), 0, workers, false, SelectOrder::value);
-            break;
-          case 1:
-            order[k].emplace(a.signed_rate.values(), 0, workers, true, SelectOrder::magnitude);
-            break;
-          default:
-            if (not_sustaining < workers)
-              order[k].emplace(a.signed_rate.values(), not_sustaining, workers - not_sustaining, false,
-                               SelectOrder::value);
-        }
+      tbb::parallel_for(std::size_t{0}, selections.size(), [&](std::size_t k) {
+        const std::size_t j = k / columns();
+        selections[k] = select_column(j, k % columns(), total.joints[j].not_sustaining);
       });
     });
+    return selections;
   }
-  for (std::size_t j = 0; j < joint_count; ++j) {
-    JointPopulation& out = summary.joints.emplace_back();
-    out.label = joints[j].label;
-    const JointMoments& m = total.moments[j];
-    out.met_s = moments_summary(m.met_s);
-    fill_reduction_moments(out.reduction_at_end, m.capacity_at_end);
-    out.not_sustaining = m.not_sustaining;
-    out.fraction_not_sustaining = static_cast<double>(m.not_sustaining) / static_cast<double>(workers);
-    const auto identity = [](double x) { return x; };
-    const auto reduction = [&](double r) { return -std::expm1(-r * duration_s); };
-    for (std::size_t t = 0; t < times.size(); ++t)
-      out.fraction_exhausted.push_back(static_cast<double>(m.exhausted[t]) / static_cast<double>(workers));
-    const auto hs_at = [](double t) { return [t](double r) { return std::exp(-r * t); }; };
-    if (exact) {
-      const std::optional<OrderStatistics>* joint_order = &order[kSelectionsPerJoint * j];
-      out.met_s.percentiles = joint_order[0]->percentiles(identity);
-      if (joint_order[2]) out.reduction_at_end.percentiles = joint_order[2]->percentiles(reduction);
-      for (double t : times) out.normalized_strength.push_back(joint_order[1]->percentiles(hs_at(t)));
-    } else {
+
+  [[nodiscard]] PopulationSummary assemble(
+      const BlockTally& total, const std::vector<std::optional<engine::Type7Selection>>& selections) const {
+    PopulationSummary summary;
+    summary.workers = workers_;
+    summary.seed = seed_;
+    summary.time_s = times_;
+    summary.quantile_method =
+        exact_ ? "exact (Hyndman-Fan type 7)" : "streaming sketch (engine/quantile_sketch.hpp)";
+    if (workers_ == 0) return summary;
+    const auto reduction = [this](double rate) { return -std::expm1(-rate * duration_s_); };
+    const auto hs_at = [](double t) { return [t](double rate) { return std::exp(-rate * t); }; };
+    for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
+      JointPopulation& out = summary.joints.emplace_back();
+      out.label = evaluator_.model().joints()[j].label;
+      summarise_tally(total.joints[j], closed_form_ ? EndOutcome::capacity : EndOutcome::reduction, workers_,
+                      out);
+      if (exact_) {
+        const std::optional<engine::Type7Selection>* column = &selections[columns() * j];
+        if (closed_form_) {
+          out.met_s.percentiles = column[0]->percentiles();
+          if (column[2]) out.reduction_at_end.percentiles = column[2]->percentiles(reduction);
+          for (double t : times_) out.normalized_strength.push_back(column[1]->percentiles(hs_at(t)));
+        } else {
+          for (std::size_t c = 0; c < times_.size(); ++c)
+            out.normalized_strength.push_back(column[c]->percentiles());
+          out.met_s.percentiles = column[times_.size()]->percentiles();
+          if (column[times_.size() + 1])
+            out.reduction_at_end.percentiles = column[times_.size() + 1]->percentiles();
+        }
+        continue;
+      }
       const JointSketches& s = total.sketches[j];
-      out.met_s.percentiles = percentiles_of(s.met_s, false, identity);
+      out.met_s.percentiles = sketch_percentiles(s.met_s, false, [](double x) { return x; });
       if (s.sustained_rate.count() > 0)
-        out.reduction_at_end.percentiles = percentiles_of(s.sustained_rate, false, reduction);
-      for (double t : times) out.normalized_strength.push_back(percentiles_of(s.rate, true, hs_at(t)));
+        out.reduction_at_end.percentiles = sketch_percentiles(s.sustained_rate, false, reduction);
+      for (double t : times_) out.normalized_strength.push_back(sketch_percentiles(s.rate, true, hs_at(t)));
       summary.quantile_rank_error_bound =
           std::max({summary.quantile_rank_error_bound, s.met_s.rank_error_bound(), s.rate.rank_error_bound(),
                     s.sustained_rate.rank_error_bound()});
     }
+    return summary;
   }
-  summary.quantile_method =
-      exact ? "exact (Hyndman-Fan type 7)" : "streaming sketch (engine/quantile_sketch.hpp)";
-  return summary;
+
+  const PopulationEvaluator& evaluator_;
+  const WorkerSampler sampler_;
+  const engine::RunOptions options_;
+  const std::uint64_t workers_;
+  const std::uint64_t seed_;
+  const double duration_s_;
+  const std::vector<double> times_;
+  const bool closed_form_;
+  const bool exact_;
+  std::vector<StoredJointOutcomes> stored_;  // per joint, in exact mode
+};
+
+}  // namespace
+
+void check_load_history_run_size(const Study& study, const StaticTaskModel& model, std::uint64_t workers) {
+  const std::size_t joint_count = model.joints().size();
+  const std::size_t values_per_joint = reporting_times(study.task).size() + 1;  // endurance and capacities
+  const std::uint64_t stored = workers * joint_count * values_per_joint;
+  if ((workers != 0 && stored / workers != joint_count * values_per_joint) ||
+      stored > kStoredOutcomeValueLimit)
+    throw std::runtime_error(
+        study.source + ": a run over a load history stores every worker's endurance and " + "capacities; " +
+        std::to_string(workers) + " workers × " + std::to_string(joint_count) + " joints × " +
+        std::to_string(values_per_joint) + " values exceed the limit of " +
+        std::to_string(kStoredOutcomeValueLimit) + "; run fewer workers");
+}
+
+PopulationSummary run_population(const Study& study, const PopulationEvaluator& evaluator,
+                                 std::uint64_t workers, const engine::RunOptions& options) {
+  if (evaluator.form() == OutcomeForm::sampled_capacity)
+    check_load_history_run_size(study, evaluator.model(), workers);
+  return PopulationRun(study, evaluator, workers, options).run();
+}
+
+PopulationSummary run_population(const Study& study, const StaticTaskModel& model, std::uint64_t workers,
+                                 const engine::RunOptions& options) {
+  if (!needs_general_fatigue_path(study))
+    return run_population(study, PopulationEvaluator(model), workers, options);
+  check_load_history_run_size(study, model, workers);  // before integrating any 3CC table
+  const std::vector<JointFatigueEvaluator> histories = make_joint_fatigue_evaluators(study, model);
+  return run_population(study, PopulationEvaluator(model, histories), workers, options);
 }
 
 }  // namespace ergopop::studies

@@ -12,7 +12,7 @@
 
 namespace ergopop::studies {
 
-using PercentileValues = std::array<double, engine::kReportPercentiles.size()>;
+using PercentileValues = engine::ReportQuantiles;
 
 struct DistributionSummary {
   std::uint64_t count = 0;

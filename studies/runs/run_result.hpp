@@ -3,9 +3,9 @@
 // Carlo population (rendered by reports/run_report.hpp).
 #include <string>
 
+#include "studies/input/study.hpp"
 #include "studies/runs/percentile_grid.hpp"
 #include "studies/runs/population_summary.hpp"
-#include "studies/input/study.hpp"
 
 namespace ergopop::studies {
 

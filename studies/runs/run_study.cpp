@@ -1,9 +1,9 @@
 #include "studies/runs/run_study.hpp"
 
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
-#include "studies/runs/population_run.hpp"
-#include "studies/runs/scheduled_population.hpp"
+#include "studies/pipeline/population_evaluator.hpp"
 #include "studies/pipeline/static_task_model.hpp"
+#include "studies/runs/population_run.hpp"
 
 namespace ergopop::studies {
 
@@ -12,18 +12,18 @@ RunResult run_study(const Study& study, const engine::RunOptions& options) {
   RunResult result;
   result.study = study;
   result.strength_provenance = model.strength_provenance();
-  // The paper's case (the posture held, the Ma model) keeps the closed-form fast path; a schedule or
-  // another model goes through the fatigue-model registry, with one evaluator per joint shared by the
-  // grid and the population.
+  // The paper's case (the posture held, the Ma model) keeps the closed form; a schedule or another model
+  // goes through the fatigue-model registry, with one evaluator per joint shared by the grid and the
+  // population (so a 3CC table is integrated once).
   if (!needs_general_fatigue_path(study)) {
     result.grid = build_percentile_grid(study, model);
-    result.population = run_population(study, model, study.workers, options);
+    result.population = run_population(study, PopulationEvaluator(model), study.workers, options);
     return result;
   }
-  check_scheduled_run_size(study, model, study.workers);
-  const std::vector<JointFatigueEvaluator> evaluators = make_joint_fatigue_evaluators(study, model);
-  result.grid = build_percentile_grid(study, model, evaluators);
-  result.population = run_scheduled_population(study, model, evaluators, study.workers, options);
+  check_load_history_run_size(study, model, study.workers);  // before integrating any 3CC table
+  const std::vector<JointFatigueEvaluator> histories = make_joint_fatigue_evaluators(study, model);
+  result.grid = build_percentile_grid(study, model, histories);
+  result.population = run_population(study, PopulationEvaluator(model, histories), study.workers, options);
   return result;
 }
 

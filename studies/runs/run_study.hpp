@@ -1,8 +1,8 @@
 #pragma once
 // `ergopop run` without the command line: a resolved study through the pipeline into a RunResult.
 #include "engine/run_options.hpp"
-#include "studies/runs/run_result.hpp"
 #include "studies/input/study.hpp"
+#include "studies/runs/run_result.hpp"
 
 namespace ergopop::studies {
 

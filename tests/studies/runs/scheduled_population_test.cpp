@@ -1,8 +1,9 @@
-// The population under a work-rest schedule or another fatigue model (studies/runs/scheduled_population.hpp),
+// The population under a work-rest schedule or another fatigue model (the load-history evaluator of
+// studies/pipeline/population_evaluator.hpp through studies/runs/population_run.hpp),
 // against independent routes: the models' own closed forms for a population of identical workers, the
 // static closed-form fast path (run_population) for the paper's sustained Ma case, the 3CC's closed-form
 // sustained endurance through the strength law's normal CDF, and bitwise reproducibility across threads.
-#include "studies/runs/scheduled_population.hpp"
+#include "studies/runs/population_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +16,10 @@
 #include "models/ma_recovery_model.hpp"
 #include "models/three_compartment_model.hpp"
 #include "models/work_rest_cycle.hpp"
+#include "studies/input/study_parser.hpp"
 #include "studies/runs/percentile_grid.hpp"
 #include "studies/runs/population_run.hpp"
 #include "studies/runs/run_study.hpp"
-#include "studies/input/study_parser.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -47,7 +48,7 @@ TEST(ScheduledPopulation, IdenticalWorkersReproduceTheMaRecoveryModel) {
   // and resting 10 s (studies/drilling_work_rest.yaml).
   const Study study = identical_workers("drilling_work_rest", 0.3963, 0.3215);
   const StaticTaskModel model(study);
-  const PopulationSummary s = run_scheduled_population(study, model, 1000, quiet(2));
+  const PopulationSummary s = run_population(study, model, 1000, quiet(2));
   const models::MaRecoveryModel direct(0.3215);
   const std::vector<models::LoadSegment> history = models::work_rest_cycles(30, 0.3963, 10, 45);
   std::vector<double> capacity(s.time_s.size());
@@ -72,7 +73,7 @@ TEST(ScheduledPopulation, IdenticalWorkersWhoRecoverAreNeverExhausted) {
   // start of each work phase, c* = (1 − b)/(1 − ab), ends each phase at c*·a = 0.597 > f.
   const Study study = identical_workers("drilling_work_rest", 0.3047, 0.7562);
   const StaticTaskModel model(study);
-  const PopulationSummary s = run_scheduled_population(study, model, 500, quiet(1));
+  const PopulationSummary s = run_population(study, model, 500, quiet(1));
   const double c_star = models::ma_recovery::cyclic_work_start_capacity(0.3047, 30, 10, 0.7562, 2.4);
   ASSERT_GT(c_star * std::exp(-0.3047 * 30 / (0.7562 * 60)), 0.3047);
   const models::MaRecoveryModel direct(0.7562);
@@ -92,7 +93,10 @@ TEST(ScheduledPopulation, SustainedMaEqualsTheStaticFastPath) {
   const StaticTaskModel model(study);
   constexpr std::uint64_t kWorkers = 20'000;
   const PopulationSummary fast = run_population(study, model, kWorkers, quiet(2));
-  const PopulationSummary general = run_scheduled_population(study, model, kWorkers, quiet(2));
+  // The same study forced through the load-history evaluator ("ma" per joint, evaluated per worker).
+  const std::vector<JointFatigueEvaluator> histories = make_joint_fatigue_evaluators(study, model);
+  const PopulationSummary general =
+      run_population(study, PopulationEvaluator(model, histories), kWorkers, quiet(2));
   const double horizon_s = 10 * study.task.duration_s;
   ASSERT_EQ(fast.joints.size(), general.joints.size());
   for (std::size_t j = 0; j < fast.joints.size(); ++j) {
@@ -131,7 +135,7 @@ TEST(ScheduledPopulation, ThreeCompartmentFractionExhaustedMatchesItsClosedForm)
   study.joints[0].fatigue_model = "three_compartment";
   const StaticTaskModel model(study);
   constexpr std::uint64_t kWorkers = 200'000;
-  const PopulationSummary s = run_scheduled_population(study, model, kWorkers, quiet(2));
+  const PopulationSummary s = run_population(study, model, kWorkers, quiet(2));
   const auto p = models::three_compartment_parameters(models::ThreeCompartmentRegion::shoulder);
   const boost::math::normal standard;
   for (std::size_t t = 1; t < s.time_s.size(); ++t) {
@@ -152,8 +156,8 @@ TEST(ScheduledPopulation, SameResultForAnyThreadCount) {
   Study study = resolve_study("drilling_work_rest");
   study.joints[1].fatigue_model = "three_compartment_r";
   const StaticTaskModel model(study);
-  const PopulationSummary one = run_scheduled_population(study, model, 30'000, quiet(1));
-  const PopulationSummary two = run_scheduled_population(study, model, 30'000, quiet(2));
+  const PopulationSummary one = run_population(study, model, 30'000, quiet(1));
+  const PopulationSummary two = run_population(study, model, 30'000, quiet(2));
   for (std::size_t j = 0; j < one.joints.size(); ++j) {
     const JointPopulation& a = one.joints[j];
     const JointPopulation& b = two.joints[j];

@@ -1,0 +1,72 @@
+#pragma once
+// How the population run evaluates one worker at each reported joint of a study: the one seam where a kind
+// of task plugs into the population driver (studies/runs/population_run.hpp), which samples the workers,
+// hands them here and aggregates what comes back. Two outcome forms:
+//
+//   closed form (OutcomeForm::decay_rate) — the posture held without pause under the Ma model, the paper's
+//       case: an outcome is the endurance MET and the decay rate f/m, HS(t)/HS_max = exp(−rate·t)
+//       (studies/pipeline/worker_outcome.hpp). Evaluated eight workers at a time (evaluate_batch); the
+//       driver stores two numbers per worker and joint and derives every HS(t) percentile from the rate.
+//       Endurance moments cover every worker.
+//   load history (OutcomeForm::sampled_capacity) — a work–rest schedule, or any joint whose fatigue model
+//       is not "ma" (ma_recovery, the three-compartment table): one worker at a time through the joint's
+//       JointFatigueEvaluator (evaluate_worker), which gives the endurance over the task's load history
+//       (∞ when not exhausted within its horizon) and the capacity at each reporting time. Endurance
+//       moments cover the workers exhausted within the horizon.
+//
+// A new kind of task (a recorded motion, a shift of phases) is a new evaluator here, never a new run.
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "studies/pipeline/joint_fatigue_evaluator.hpp"
+#include "studies/pipeline/static_task_model.hpp"
+#include "studies/pipeline/worker_outcome.hpp"
+#include "studies/pipeline/worker_sampler.hpp"
+
+namespace ergopop::studies {
+
+enum class OutcomeForm { decay_rate, sampled_capacity };
+
+class PopulationEvaluator {
+ public:
+  // The held posture under the Ma model's closed forms. `model` must outlive the evaluator.
+  explicit PopulationEvaluator(const StaticTaskModel& model)
+      : model_(&model), form_(OutcomeForm::decay_rate) {}
+  // The load histories of `histories`, one per joint of `model`, in its order (both must outlive the
+  // evaluator). Throws std::invalid_argument when the counts differ.
+  PopulationEvaluator(const StaticTaskModel& model, std::span<const JointFatigueEvaluator> histories);
+
+  [[nodiscard]] OutcomeForm form() const noexcept { return form_; }
+  [[nodiscard]] const StaticTaskModel& model() const noexcept { return *model_; }
+  [[nodiscard]] std::size_t joint_count() const noexcept { return model_->joints().size(); }
+  // Scratch sizes of studies/pipeline/population_workspace.hpp (0 for the closed form).
+  [[nodiscard]] std::size_t history_size() const noexcept;
+  [[nodiscard]] std::size_t time_count() const noexcept;
+
+  // Closed form: joint j's endurance and decay rate for the eight workers of `batch`. Allocation-free.
+  void evaluate_batch(std::size_t j, const WorkerBatch& batch, JointOutcomeLanes& out) const noexcept {
+    evaluate_joint_lanes(model_->joints()[j], batch, out);
+  }
+
+  // Load history: joint j's endurance (s) for `worker`, its capacity F_cem(t)/MVC at each reporting time
+  // into capacity_out (size time_count()); `history` is the caller's scratch (size ≥ history_size()).
+  // Allocation-free.
+  [[nodiscard]] double evaluate_worker(std::size_t j, const WorkerDraws& worker,
+                                       std::span<models::LoadSegment> history,
+                                       std::span<double> capacity_out) const {
+    const ReportedJoint& joint = model_->joints()[j];
+    const JointFatigueEvaluator& e = histories_[j];
+    return e.evaluate(relative_load(joint, worker), worker.resistance_min[joint.group_slot],
+                      history.first(e.history_size()), capacity_out);
+  }
+
+ private:
+  const StaticTaskModel* model_;
+  OutcomeForm form_;
+  std::span<const JointFatigueEvaluator> histories_;
+};
+
+}  // namespace ergopop::studies
