@@ -124,7 +124,12 @@ class PopulationRun {
   // The closed form, eight workers at a time.
   void accumulate_closed_form(std::uint64_t first, std::uint64_t end, BlockTally& tally) {
     PopulationWorkspace ws(evaluator_);
+    // Locals, not members: the stores into the outcome buffers (doubles) could otherwise alias
+    // duration_s_ for the compiler, which would then reload it for every worker.
     const std::size_t joint_count = evaluator_.joint_count();
+    const double duration_s = duration_s_;
+    const bool exact = exact_;
+    const std::span<const double> times(times_);
     for (std::uint64_t batch_first = first; batch_first < end; batch_first += kWorkerBatch) {
       sampler_.draw_batch(batch_first, ws.batch);
       const std::size_t batch_size = std::min<std::uint64_t>(end - batch_first, kWorkerBatch);
@@ -135,12 +140,12 @@ class PopulationRun {
           const double met_s = ws.lanes.met_s[l];
           const double rate = ws.lanes.decay_rate_per_s[l];
           ws.met_sums[j].add(met_s);
-          const bool sustains = met_s >= duration_s_;
+          const bool sustains = met_s >= duration_s;
           if (sustains)
-            ws.capacity_at_end_sums[j].add(std::exp(-rate * duration_s_));
+            ws.capacity_at_end_sums[j].add(std::exp(-rate * duration_s));
           else
-            t.add_not_sustaining(met_s, times_);
-          if (exact_) {
+            t.add_not_sustaining(met_s, times);
+          if (exact) {
             StoredJointOutcomes& s = stored_[j];
             s.met_s[batch_first + l] = met_s;
             s.curve[batch_first + l] = sustains ? rate : -rate;
@@ -170,19 +175,22 @@ class PopulationRun {
   void accumulate_load_history(std::uint64_t first, std::uint64_t end, BlockTally& tally) {
     PopulationWorkspace ws(evaluator_);
     const std::size_t time_count = times_.size();
+    const double duration_s = duration_s_;  // locals, as in accumulate_closed_form
+    const std::uint64_t workers = workers_;
+    const std::span<const double> times(times_);
     for (std::uint64_t i = first; i < end; ++i) {
       sampler_.draw(i, ws.worker);
       for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
         const double endurance_s = evaluator_.evaluate_worker(j, ws.worker, ws.history, ws.capacity);
         JointTally& t = tally.joints[j];
         if (std::isfinite(endurance_s)) t.met_s.add(endurance_s);
-        if (endurance_s >= duration_s_)
+        if (endurance_s >= duration_s)
           t.end_outcome.add(1.0 - ws.capacity.back());
         else
-          t.add_not_sustaining(endurance_s, times_);
+          t.add_not_sustaining(endurance_s, times);
         StoredJointOutcomes& s = stored_[j];
         s.met_s[i] = endurance_s;
-        for (std::size_t c = 0; c < time_count; ++c) s.curve[c * workers_ + i] = ws.capacity[c];
+        for (std::size_t c = 0; c < time_count; ++c) s.curve[c * workers + i] = ws.capacity[c];
       }
     }
   }
