@@ -37,7 +37,8 @@ const std::array<MetModel, 13> kMetModels = {{
     {"sato_1984", "Sato et al. 1984", "Sato H. et al. (1984), J. Human Ergol. (as cited by Ma et al.)",
      MetModelSet::kMaPool, "shoulder", MuscleGroup::kShoulder, "5 male",
      power(0.398, -1.29, MetLoadUnit::kFraction, MetTimeUnit::kMinutes), std::nullopt, 0.427,
-     "formula from the project brief (issue 3); the paper's regression reproduces its printed m 0.427"},
+     "formula not read in Sato et al. (secondary; docs/sources.md); the paper's regression reproduces its "
+     "printed m 0.427"},
     {"rohmert_1986", "Rohmert et al. 1986", "Rohmert W. et al. (1986) (as cited by Ma et al.)",
      MetModelSet::kMaPool, "shoulder", MuscleGroup::kShoulder, "6 male and 1 female students", std::nullopt,
      std::nullopt, 0.545, "formula not confirmed in any source consulted; only the paper's m is known"},
