@@ -32,3 +32,8 @@ foreach(entry ${test_layers})
   endforeach()
 endforeach()
 add_subdirectory(regression)
+
+# The include rule of docs/architecture.md, "Layers": no layer includes a layer above it, and only the layers
+# that link yaml-cpp, fmt and nlohmann-json include them. Needs nothing built.
+add_test(NAME layers.include_rule COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.include_rule PROPERTIES LABELS layers TIMEOUT 60)
