@@ -156,8 +156,13 @@ TEST(ScheduledPopulation, SameResultForAnyThreadCount) {
   Study study = resolve_study("drilling_work_rest");
   study.joints[1].fatigue_model = "three_compartment_r";
   const StaticTaskModel model(study);
-  const PopulationSummary one = run_population(study, model, 30'000, quiet(1));
-  const PopulationSummary two = run_population(study, model, 30'000, quiet(2));
+  // The evaluators run_population(study, model, ...) would build, built once for both runs: the elbow's 3CC
+  // table is integrated once (seconds) instead of twice. The table is built outside the run's thread arena,
+  // so sharing it changes nothing the two runs are compared on.
+  const std::vector<JointFatigueEvaluator> histories = make_joint_fatigue_evaluators(study, model);
+  const PopulationEvaluator evaluator(model, histories);
+  const PopulationSummary one = run_population(study, evaluator, 30'000, quiet(1));
+  const PopulationSummary two = run_population(study, evaluator, 30'000, quiet(2));
   for (std::size_t j = 0; j < one.joints.size(); ++j) {
     const JointPopulation& a = one.joints[j];
     const JointPopulation& b = two.joints[j];
