@@ -12,6 +12,15 @@ set(test_layers
     "studies/runs=ergopop::studies_runs"
     "reports=ergopop::reports"
     "app=ergopop::reports")
+# Programs with a test that takes more than 2 s (Release, 2 cores; each builds a 3CC table under a work-rest
+# schedule, studies/pipeline/joint_fatigue_evaluator.hpp): their tests get the label `slow` besides their
+# folder's, so that `ctest -LE slow` is the quick loop. The label is per program, not per test. It is set by a
+# script ctest includes after the discovered tests (gtest_discover_tests' PROPERTIES flattens a list value,
+# CMake 3.25), from the list of test names discovery leaves in <program>_TESTS.
+set(slow_test_programs
+    ergopop_studies_pipeline_joint_fatigue_evaluator_test
+    ergopop_studies_runs_scheduled_population_test)
+set(slow_labels_script "")
 foreach(entry ${test_layers})
   string(REPLACE "=" ";" parts "${entry}")
   list(POP_FRONT parts folder)
@@ -29,8 +38,21 @@ foreach(entry ${test_layers})
       add_dependencies(${target} ergopop)
     endif()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${prefix})
+    if(target IN_LIST slow_test_programs)
+      string(APPEND slow_labels_script
+             "if(${target}_TESTS)\n"
+             "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${prefix};slow\")\n"
+             "endif()\n")
+    endif()
   endforeach()
 endforeach()
+foreach(target ${slow_test_programs})
+  if(NOT TARGET ${target})
+    message(FATAL_ERROR "tests/CMakeLists.txt: slow_test_programs names ${target}, which is no test program")
+  endif()
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_labels.cmake "${slow_labels_script}")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/slow_labels.cmake)
 add_subdirectory(regression)
 
 # The include rule of docs/architecture.md, "Layers": no layer includes a layer above it, and only the layers
