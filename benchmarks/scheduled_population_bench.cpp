@@ -44,7 +44,7 @@ void BM_ThreeCompartmentTable(benchmark::State& state) {
   const std::vector<double> times = ergopop::studies::reporting_times(task);
   for (auto _ : state) {
     const ergopop::studies::JointFatigueEvaluator e("bench", "three_compartment_r",
-                                                    ergopop::models::MuscleGroup::kShoulder, task, times);
+                                                    ergopop::models::MuscleGroup::shoulder, task, times);
     benchmark::DoNotOptimize(e.history_size());
   }
 }

@@ -43,15 +43,15 @@ Eigen::Matrix3d shape_inertia(const Segment& s, const Eigen::Vector3d& axis) {
   const Eigen::Matrix3d along = axis * axis.transpose();
   const Eigen::Matrix3d identity = Eigen::Matrix3d::Identity();
   switch (s.shape) {
-    case SegmentShape::kCylinder: {
+    case SegmentShape::cylinder: {
       const double transverse =
           s.mass_kg * (3.0 * s.radius_m * s.radius_m + s.length_m * s.length_m) * kTwelfth;
       const double axial = s.mass_kg * s.radius_m * s.radius_m / 2.0;
       return transverse * (identity - along) + axial * along;
     }
-    case SegmentShape::kSphere:
+    case SegmentShape::sphere:
       return kSphereInertiaFactor * s.mass_kg * s.radius_m * s.radius_m * identity;
-    case SegmentShape::kCuboid: {
+    case SegmentShape::cuboid: {
       const Eigen::Vector3d lateral = Eigen::Vector3d::UnitY();
       const Eigen::Vector3d fore_aft = lateral.cross(axis).normalized();
       const double h2 = s.length_m * s.length_m, w2 = s.width_m * s.width_m, d2 = s.depth_m * s.depth_m;
@@ -72,13 +72,13 @@ Segment scaled_segment(const SegmentSpec& spec, const FramePoses& reference, dou
   s.length_m = spec.length_per_h * stature_m;
   s.mass_kg = spec.group_percent * spec.individual_percent * kPercent * kPercent * mass_kg;
   switch (spec.shape) {
-    case SegmentShape::kCylinder:
+    case SegmentShape::cylinder:
       s.radius_m = std::sqrt(s.mass_kg / (spec.density_kg_m3 * std::numbers::pi * s.length_m));
       break;
-    case SegmentShape::kSphere:
+    case SegmentShape::sphere:
       s.radius_m = s.length_m / 2.0;
       break;
-    case SegmentShape::kCuboid:
+    case SegmentShape::cuboid:
       s.width_m = spec.width_per_h * stature_m;
       s.depth_m = s.mass_kg / (spec.density_kg_m3 * s.length_m * s.width_m);
       break;

@@ -9,10 +9,10 @@
 
 namespace ergopop::models {
 
-enum class MuscleGroup { kGeneral, kShoulder, kElbow, kHipBack };
+enum class MuscleGroup { general, shoulder, elbow, hip_back };
 
-inline constexpr std::array<MuscleGroup, 4> kAllMuscleGroups = {MuscleGroup::kGeneral, MuscleGroup::kShoulder,
-                                                                MuscleGroup::kElbow, MuscleGroup::kHipBack};
+inline constexpr std::array<MuscleGroup, 4> kAllMuscleGroups = {MuscleGroup::general, MuscleGroup::shoulder,
+                                                                MuscleGroup::elbow, MuscleGroup::hip_back};
 
 // Mean and standard deviation of the fatigue resistance in a population, minutes.
 struct FatigueResistance {
@@ -29,22 +29,22 @@ struct PublishedFatigueResistance {
 };
 
 inline constexpr std::array<PublishedFatigueResistance, 4> kPaperFatigueResistance = {{
-    {MuscleGroup::kGeneral, {0.8135, 0.2320}, 6},
-    {MuscleGroup::kShoulder, {0.7562, 0.4347}, 5},
-    {MuscleGroup::kElbow, {0.8609, 0.4079}, 6},
-    {MuscleGroup::kHipBack, {1.9701, 1.1476}, 6},
+    {MuscleGroup::general, {0.8135, 0.2320}, 6},
+    {MuscleGroup::shoulder, {0.7562, 0.4347}, 5},
+    {MuscleGroup::elbow, {0.8609, 0.4079}, 6},
+    {MuscleGroup::hip_back, {1.9701, 1.1476}, 6},
 }};
 
 // Canonical lower-case key of a group, as used in study files and reports.
 inline constexpr std::string_view to_string(MuscleGroup group) {
   switch (group) {
-    case MuscleGroup::kGeneral:
+    case MuscleGroup::general:
       return "general";
-    case MuscleGroup::kShoulder:
+    case MuscleGroup::shoulder:
       return "shoulder";
-    case MuscleGroup::kElbow:
+    case MuscleGroup::elbow:
       return "elbow";
-    case MuscleGroup::kHipBack:
+    case MuscleGroup::hip_back:
       return "hip/back";
   }
   return "unknown";
@@ -56,7 +56,7 @@ inline MuscleGroup parse_muscle_group(std::string_view key) {
   for (const MuscleGroup group : kAllMuscleGroups) {
     if (key == to_string(group)) return group;
   }
-  if (key == "hip_back" || key == "hip") return MuscleGroup::kHipBack;
+  if (key == "hip_back" || key == "hip") return MuscleGroup::hip_back;
   throw std::invalid_argument("unknown muscle group '" + std::string(key) +
                               "': expected one of general, shoulder, elbow, hip/back");
 }

@@ -16,14 +16,14 @@
 
 namespace ergopop::models {
 
-enum class MetLoadUnit { kFraction, kPercentMvc };
-enum class MetTimeUnit { kMinutes, kSeconds };
+enum class MetLoadUnit { fraction, percent_mvc };
+enum class MetTimeUnit { minutes, seconds };
 
 // The three shapes the confirmed models take, L being the load in the model's own unit:
-//   kPower:             MET = c0 · L^c1
-//   kExponential:       MET = c0 · exp(c1 · L)
-//   kInversePolynomial: MET = c0 + c1/L + c2/L² + c3/L³
-enum class MetFormulaKind { kPower, kExponential, kInversePolynomial };
+//   power:              MET = c0 · L^c1
+//   exponential:        MET = c0 · exp(c1 · L)
+//   inverse_polynomial: MET = c0 + c1/L + c2/L² + c3/L³
+enum class MetFormulaKind { power, exponential, inverse_polynomial };
 
 struct MetFormula {
   MetFormulaKind kind;
@@ -33,8 +33,8 @@ struct MetFormula {
 };
 
 enum class MetModelSet {
-  kMaPool,          // the 24 models the paper regresses (pooled by El ahrache, Imbeau & Farbos 2006)
-  kFreyLawAvin2010  // joint-specific power models, Frey-Law & Avin 2010, Ergonomics 53:109
+  ma_pool,            // the 24 models the paper regresses (pooled by El ahrache, Imbeau & Farbos 2006)
+  frey_law_avin_2010  // joint-specific power models, Frey-Law & Avin 2010, Ergonomics 53:109
 };
 
 // Load range over which the source fitted or states the model, as fractions of MVC.
@@ -49,7 +49,7 @@ struct MetModel {
   std::string_view reference;  // journal reference where confirmed
   MetModelSet set;
   std::string_view group;                   // "shoulder", …; Frey-Law & Avin: their joint name
-  std::optional<MuscleGroup> muscle_group;  // the paper's group, for the kMaPool set
+  std::optional<MuscleGroup> muscle_group;  // the paper's group, for the ma_pool set
   std::string_view subjects;
   std::optional<MetFormula> formula;     // nullopt: no source for the formula could be confirmed
   std::optional<LoadRange> valid_range;  // nullopt: not stated in the sources consulted

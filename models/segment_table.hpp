@@ -69,7 +69,7 @@ inline constexpr double kNeckDensity = 1110.0;  // Dempster's head-and-neck valu
 // (water) sets the cuboids' depth. The head's density follows from its mass and diameter.
 inline constexpr double kTorsoDensity = 1000.0;
 
-enum class SegmentShape { kCylinder, kSphere, kCuboid };
+enum class SegmentShape { cylinder, sphere, cuboid };
 
 // A segment at the reference posture (q = q_ini: standing, arms hanging, world axes X forward, Y left,
 // Z up). Its long axis starts `start_per_h` along `direction` from the origin of `from_joint`'s frame

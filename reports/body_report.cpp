@@ -24,11 +24,11 @@ double shown(double x) { return std::abs(x) < kDisplayZero ? 0.0 : x; }
 
 std::string_view shape_name(models::SegmentShape shape) {
   switch (shape) {
-    case models::SegmentShape::kCylinder:
+    case models::SegmentShape::cylinder:
       return "cylinder";
-    case models::SegmentShape::kSphere:
+    case models::SegmentShape::sphere:
       return "sphere";
-    case models::SegmentShape::kCuboid:
+    case models::SegmentShape::cuboid:
       return "cuboid";
   }
   return "unknown";

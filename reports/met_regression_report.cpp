@@ -96,8 +96,8 @@ MetRegressionReport build_met_regression_report() {
 }
 
 MetRegressionFormat parse_met_regression_format(std::string_view text) {
-  if (text == "table") return MetRegressionFormat::kTable;
-  if (text == "json") return MetRegressionFormat::kJson;
+  if (text == "table") return MetRegressionFormat::table;
+  if (text == "json") return MetRegressionFormat::json;
   throw std::invalid_argument("unknown --format '" + std::string(text) + "': expected table or json");
 }
 
@@ -152,8 +152,8 @@ std::string render_met_regression_json(const MetRegressionReport& report) {
 }
 
 std::string render_met_regression(const MetRegressionReport& report, MetRegressionFormat format) {
-  return format == MetRegressionFormat::kJson ? render_met_regression_json(report)
-                                              : render_met_regression_table(report);
+  return format == MetRegressionFormat::json ? render_met_regression_json(report)
+                                             : render_met_regression_table(report);
 }
 
 }  // namespace ergopop::reports

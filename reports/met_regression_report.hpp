@@ -40,7 +40,7 @@ struct MetRegressionReport {
 
 MetRegressionReport build_met_regression_report();
 
-enum class MetRegressionFormat { kTable, kJson };
+enum class MetRegressionFormat { table, json };
 
 // "table" or "json"; anything else throws std::invalid_argument naming the accepted values.
 MetRegressionFormat parse_met_regression_format(std::string_view text);

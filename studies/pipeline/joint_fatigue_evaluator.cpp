@@ -27,13 +27,13 @@ constexpr double kMaxEvaluatedLoad = 1e3;
 
 models::ThreeCompartmentRegion three_compartment_region_of(models::MuscleGroup group) {
   switch (group) {
-    case models::MuscleGroup::kShoulder:
+    case models::MuscleGroup::shoulder:
       return models::ThreeCompartmentRegion::shoulder;
-    case models::MuscleGroup::kElbow:
+    case models::MuscleGroup::elbow:
       return models::ThreeCompartmentRegion::elbow;
-    case models::MuscleGroup::kHipBack:
+    case models::MuscleGroup::hip_back:
       return models::ThreeCompartmentRegion::trunk;
-    case models::MuscleGroup::kGeneral:
+    case models::MuscleGroup::general:
       break;
   }
   throw std::invalid_argument(

@@ -32,8 +32,8 @@
 #include "models/fatigue_model.hpp"
 #include "models/fatigue_resistance.hpp"
 #include "models/three_compartment_parameters.hpp"
-#include "studies/pipeline/static_task_model.hpp"
 #include "studies/input/study.hpp"
+#include "studies/pipeline/static_task_model.hpp"
 
 namespace ergopop::studies {
 

@@ -73,7 +73,7 @@ TEST(BodyModel, ScalingChangesLengthsMassesComsAndInertiasTogether) {
     EXPECT_NEAR(sb.mass_kg, k * sa.mass_kg, 1e-12) << sa.name;
     EXPECT_LT((sb.com_reference_m - s * sa.com_reference_m).norm(), 1e-12) << sa.name;
     EXPECT_LT((sb.com_local_m - s * sa.com_local_m).norm(), 1e-12) << sa.name;
-    if (sa.shape == SegmentShape::kCylinder) {
+    if (sa.shape == SegmentShape::cylinder) {
       const double r2 = sa.radius_m * sa.radius_m, l2 = sa.length_m * sa.length_m;
       const double transverse_b = k * sa.mass_kg * (3 * r2 * k / s + l2 * s * s) / 12.0;
       // At the reference posture each cylinder's axis is a world axis: the diagonal holds its principal
@@ -85,7 +85,7 @@ TEST(BodyModel, ScalingChangesLengthsMassesComsAndInertiasTogether) {
       EXPECT_NEAR(sb.inertia_com_reference_kg_m2(along, along), k * sa.mass_kg * r2 * k / s / 2.0, 1e-12)
           << sa.name;
     }
-    if (sa.shape == SegmentShape::kCuboid) {
+    if (sa.shape == SegmentShape::cuboid) {
       EXPECT_NEAR(sb.depth_m, sa.depth_m * k / (s * s), 1e-12) << sa.name;
     }
   }

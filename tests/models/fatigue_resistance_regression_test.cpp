@@ -43,7 +43,7 @@ TEST(FatigueResistanceRegression, ShoulderGroupReproducesThePaperTable) {
   const std::array<double, 4> values = {
       0.427, 0.545, *regress_fatigue_resistance(find_met_model("mathiassen_ahsberg_1999")), 1.393};
   const SampleStatistics stats = sample_statistics(values);
-  const FatigueResistance paper = default_fatigue_resistance(MuscleGroup::kShoulder);
+  const FatigueResistance paper = default_fatigue_resistance(MuscleGroup::shoulder);
   EXPECT_EQ(stats.count, 4u);
   EXPECT_NEAR(*stats.mean, paper.mean_min, 0.0005);
   EXPECT_NEAR(*stats.sample_sd, paper.sd_min, 0.0005);

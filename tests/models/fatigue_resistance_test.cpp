@@ -11,14 +11,14 @@ namespace {
 
 TEST(FatigueResistance, DefaultsAreThePaperTable) {
   // Values as printed in the paper's table (minutes).
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kGeneral).mean_min, 0.8135);
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kGeneral).sd_min, 0.2320);
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kShoulder).mean_min, 0.7562);
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kShoulder).sd_min, 0.4347);
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kElbow).mean_min, 0.8609);
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kElbow).sd_min, 0.4079);
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kHipBack).mean_min, 1.9701);
-  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::kHipBack).sd_min, 1.1476);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::general).mean_min, 0.8135);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::general).sd_min, 0.2320);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::shoulder).mean_min, 0.7562);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::shoulder).sd_min, 0.4347);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::elbow).mean_min, 0.8609);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::elbow).sd_min, 0.4079);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::hip_back).mean_min, 1.9701);
+  EXPECT_EQ(default_fatigue_resistance(MuscleGroup::hip_back).sd_min, 1.1476);
 }
 
 TEST(FatigueResistance, ModelCountsAddUpToTheTwentyThreeGroupedModels) {
@@ -32,8 +32,8 @@ TEST(FatigueResistance, ModelCountsAddUpToTheTwentyThreeGroupedModels) {
 
 TEST(FatigueResistance, ParserRoundTripsAndAcceptsAliases) {
   for (const MuscleGroup group : kAllMuscleGroups) EXPECT_EQ(parse_muscle_group(to_string(group)), group);
-  EXPECT_EQ(parse_muscle_group("hip"), MuscleGroup::kHipBack);
-  EXPECT_EQ(parse_muscle_group("hip_back"), MuscleGroup::kHipBack);
+  EXPECT_EQ(parse_muscle_group("hip"), MuscleGroup::hip_back);
+  EXPECT_EQ(parse_muscle_group("hip_back"), MuscleGroup::hip_back);
 }
 
 TEST(FatigueResistance, ParserRejectsUnknownKeys) {

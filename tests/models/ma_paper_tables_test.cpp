@@ -65,12 +65,12 @@ void expect_met_table(MuscleGroup group, double load_at_mean, double cv,
 }
 
 TEST(MaPaperTables, ShoulderMetTable) {
-  expect_met_table(MuscleGroup::kShoulder, kShoulderLoadAtMeanStrength, kShoulderStrengthCv,
+  expect_met_table(MuscleGroup::shoulder, kShoulderLoadAtMeanStrength, kShoulderStrengthCv,
                    kShoulderMetTable);
 }
 
 TEST(MaPaperTables, ElbowMetTable) {
-  expect_met_table(MuscleGroup::kElbow, kElbowLoadAtMeanStrength, kElbowStrengthCv, kElbowMetTable);
+  expect_met_table(MuscleGroup::elbow, kElbowLoadAtMeanStrength, kElbowStrengthCv, kElbowMetTable);
 }
 
 // ---- Normalized shoulder strength, m̄ = 0.7562, f = 0.3047, every 30 s ----
@@ -86,7 +86,7 @@ constexpr std::array<double, 7> kStepLoss = {0, 17.8, 15.0, 12.3, 10.1, 8.2, 6.5
 constexpr std::array<double, 7> kCumulativeLoss = {0, 17.8, 32.8, 45.1, 55.2, 63.4, 69.9};
 
 HumanStatusHistory drilling_shoulder_status() {
-  const double m = default_fatigue_resistance(MuscleGroup::kShoulder).mean_min;
+  const double m = default_fatigue_resistance(MuscleGroup::shoulder).mean_min;
   // Six holes of 30 s each at the same load (the paper's continuous drilling).
   const std::vector<LoadSegment> holes(6, LoadSegment{30.0, kShoulderLoadAtMeanStrength});
   std::vector<double> times(kNormalizedTimes.begin(), kNormalizedTimes.end());
@@ -114,7 +114,7 @@ TEST(MaPaperTables, ThirtySecondEntryIsTheOddOneOut) {
   // Documents the inconsistency above: the rate implied by the 30 s entry departs from the
   // closed-form rate by more than 2 % (rounding to 0.1 % explains at most 0.3 %), the later
   // entries' by less than 1.5 %.
-  const double m = default_fatigue_resistance(MuscleGroup::kShoulder).mean_min;
+  const double m = default_fatigue_resistance(MuscleGroup::shoulder).mean_min;
   const double model_rate = kShoulderLoadAtMeanStrength / (m * 60.0);
   const auto implied_rate = [](std::size_t i) {
     return -std::log(kNormalizedStrength[i] / kPercent) / kNormalizedTimes[i];
@@ -135,7 +135,7 @@ constexpr std::array<std::array<double, 5>, 3> kReductionTable = {{
 constexpr double kTaskDurationS = 180.0;
 
 double reduction_cell(std::size_t row, std::size_t col) {
-  const FatigueResistance r = default_fatigue_resistance(MuscleGroup::kShoulder);
+  const FatigueResistance r = default_fatigue_resistance(MuscleGroup::shoulder);
   const double m = r.mean_min + static_cast<double>(row) * r.sd_min;
   const double f = load_at_column(kShoulderLoadAtMeanStrength, kShoulderStrengthCv, kStrengthColumns[col]);
   const std::array<LoadSegment, 1> hold{{{kTaskDurationS, f}}};
@@ -146,7 +146,7 @@ double reduction_cell(std::size_t row, std::size_t col) {
 }
 
 double met_cell_s(std::size_t row, std::size_t col) {
-  const FatigueResistance r = default_fatigue_resistance(MuscleGroup::kShoulder);
+  const FatigueResistance r = default_fatigue_resistance(MuscleGroup::shoulder);
   const double f = load_at_column(kShoulderLoadAtMeanStrength, kShoulderStrengthCv, kStrengthColumns[col]);
   return ma::met_s(f, r.mean_min + static_cast<double>(row) * r.sd_min);
 }

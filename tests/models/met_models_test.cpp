@@ -57,7 +57,7 @@ TEST(MetModels, EveryModelCarriesItsMetadata) {
     EXPECT_FALSE(model.subjects.empty()) << model.key;
     EXPECT_FALSE(model.provenance.empty()) << model.key;
     EXPECT_FALSE(model.group.empty()) << model.key;
-    EXPECT_EQ(model.set == MetModelSet::kMaPool, model.muscle_group.has_value()) << model.key;
+    EXPECT_EQ(model.set == MetModelSet::ma_pool, model.muscle_group.has_value()) << model.key;
     if (model.muscle_group) {
       EXPECT_EQ(model.group, to_string(*model.muscle_group)) << model.key;
     }

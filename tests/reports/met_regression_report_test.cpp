@@ -35,7 +35,7 @@ TEST(MetRegressionReport, FlagsAgreementAndDisagreementWithThePaper) {
 
 TEST(MetRegressionReport, ShoulderGroupStatistics) {
   const MetRegressionReport report = build_met_regression_report();  // outlives the reference below
-  const MetRegressionGroup& shoulder = group_for(report, models::MuscleGroup::kShoulder);
+  const MetRegressionGroup& shoulder = group_for(report, models::MuscleGroup::shoulder);
   // Paper's table: 0.7562 ± 0.4347 (sample SD), reproduced by regressed-or-printed values
   // (0.4274, 0.545, 0.6598, 1.393).
   EXPECT_EQ(shoulder.computed_or_printed.count, 4u);
@@ -80,8 +80,8 @@ TEST(MetRegressionReport, TableShowsTheDisagreement) {
 }
 
 TEST(MetRegressionReport, FormatParser) {
-  EXPECT_EQ(parse_met_regression_format("table"), MetRegressionFormat::kTable);
-  EXPECT_EQ(parse_met_regression_format("json"), MetRegressionFormat::kJson);
+  EXPECT_EQ(parse_met_regression_format("table"), MetRegressionFormat::table);
+  EXPECT_EQ(parse_met_regression_format("json"), MetRegressionFormat::json);
   EXPECT_THROW((void)parse_met_regression_format("csv"), std::invalid_argument);
 }
 

@@ -17,5 +17,8 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t /*size*/) noexcept { std::free(p); }
+// Not inlined: once inlined into a `new T` ... `delete` pair (GoogleTest's test factory, at -O1), GCC 12's
+// -Wmismatched-new-delete sees free() on a pointer from operator new and warns, though this operator new
+// returns malloc's memory; an error under the presets' -Werror.
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t /*size*/) noexcept { std::free(p); }

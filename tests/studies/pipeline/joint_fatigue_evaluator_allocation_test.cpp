@@ -23,7 +23,7 @@ TEST(JointFatigueEvaluatorAllocation, EvaluateDoesNotAllocate) {
   task.schedule = WorkRestSchedule{30, 10};
   const std::vector<double> times = reporting_times(task);
   for (const char* name : {"ma", "ma_recovery", "three_compartment_r"}) {
-    const JointFatigueEvaluator e("test", name, models::MuscleGroup::kShoulder, task, times);
+    const JointFatigueEvaluator e("test", name, models::MuscleGroup::shoulder, task, times);
     std::vector<models::LoadSegment> scratch(e.history_size());
     std::vector<double> capacity(e.time_count());
     double sum = 0;

@@ -81,7 +81,7 @@ TEST(TaskLoadHistory, RejectsAScheduleWithoutWork) {
 TEST(JointFatigueEvaluator, MaRecoveryScheduleMatchesTheHandRecurrence) {
   const TaskSpec task = drilling_task(WorkRestSchedule{30, 10});
   const std::vector<double> times = reporting_times(task);
-  const JointFatigueEvaluator e("test: joint 'shoulder'", "ma_recovery", MuscleGroup::kShoulder, task, times);
+  const JointFatigueEvaluator e("test: joint 'shoulder'", "ma_recovery", MuscleGroup::shoulder, task, times);
   const double f = 0.3047;  // the paper's mean shoulder load (drilling calibration)
   const double m_s = 0.7562 * 60;
   const double r_s = kRecoveryPerMin / 60;
@@ -103,7 +103,7 @@ TEST(JointFatigueEvaluator, MaRecoveryScheduleMatchesTheHandRecurrence) {
 
 TEST(JointFatigueEvaluator, MaRecoveryEnduranceInTheSecondWorkPhase) {
   const TaskSpec task = drilling_task(WorkRestSchedule{30, 10});
-  const JointFatigueEvaluator e("test", "ma_recovery", MuscleGroup::kShoulder, task, reporting_times(task));
+  const JointFatigueEvaluator e("test", "ma_recovery", MuscleGroup::shoulder, task, reporting_times(task));
   // The paper's weak worker (S − σ, m̄ − σ): f = 0.3963, m = 0.3215 min. Survives the first 30 s
   // (eq. 3 gives 45.1 s), recovers 10 s, and fails in the second phase when c1·exp(−f τ/m) = f.
   const double f = 0.3963;
@@ -118,7 +118,7 @@ TEST(JointFatigueEvaluator, MaRecoveryEnduranceInTheSecondWorkPhase) {
 // The settled-cycle shortcut for workers who never fail gives what walking the whole horizon gives.
 TEST(JointFatigueEvaluator, MaRecoveryEnduranceEqualsTheModelOverTheWholeHorizon) {
   const TaskSpec task = drilling_task(WorkRestSchedule{30, 10});
-  const JointFatigueEvaluator e("test", "ma_recovery", MuscleGroup::kShoulder, task, reporting_times(task));
+  const JointFatigueEvaluator e("test", "ma_recovery", MuscleGroup::shoulder, task, reporting_times(task));
   const std::vector<models::LoadSegment> unit = unit_load_history(task);
   int never = 0;
   int finite = 0;
@@ -138,7 +138,7 @@ TEST(JointFatigueEvaluator, MaRecoveryEnduranceEqualsTheModelOverTheWholeHorizon
 TEST(JointFatigueEvaluator, SustainedMaIsTheClosedForm) {
   const TaskSpec task = drilling_task(std::nullopt);
   const std::vector<double> times = reporting_times(task);
-  const JointFatigueEvaluator e("test", "ma", MuscleGroup::kShoulder, task, times);
+  const JointFatigueEvaluator e("test", "ma", MuscleGroup::shoulder, task, times);
   // Eq. 3: MET = −m ln f / f; eq. 2: HS/HS_max = exp(−f t/m).
   const Outcome o = evaluate(e, 0.3047, 0.7562);
   EXPECT_NEAR(o.endurance_s, -0.7562 * 60 * std::log(0.3047) / 0.3047, 1e-9);
@@ -153,7 +153,7 @@ TEST(JointFatigueEvaluator, SustainedMaIsTheClosedForm) {
 TEST(JointFatigueEvaluator, LoadsAtOrAboveStrengthCannotBeHeld) {
   const TaskSpec task = drilling_task(WorkRestSchedule{30, 10});
   for (const char* name : {"ma", "ma_recovery", "three_compartment"}) {
-    const JointFatigueEvaluator e("test", name, MuscleGroup::kShoulder, task, reporting_times(task));
+    const JointFatigueEvaluator e("test", name, MuscleGroup::shoulder, task, reporting_times(task));
     EXPECT_EQ(evaluate(e, 1.0, 0.7562).endurance_s, 0.0) << name;
     // Zero strength: f = ∞, no throw.
     const Outcome o = evaluate(e, std::numeric_limits<double>::infinity(), 0.7562);
@@ -168,7 +168,7 @@ void expect_table_close_to_integration(const char* name, std::optional<WorkRestS
                                        double capacity_tolerance, double endurance_tolerance) {
   const TaskSpec task = drilling_task(schedule);
   const std::vector<double> times = reporting_times(task);
-  const JointFatigueEvaluator e("test", name, MuscleGroup::kShoulder, task, times);
+  const JointFatigueEvaluator e("test", name, MuscleGroup::shoulder, task, times);
   models::FatigueModelParameters p;
   p.three_compartment = models::three_compartment_parameters(models::ThreeCompartmentRegion::shoulder);
   const auto direct = models::make_fatigue_model(name, p);
@@ -206,8 +206,7 @@ TEST(JointFatigueEvaluator, ThreeCompartmentTableBoundsItsInterpolationError) {
 // Sustained 3CC: the closed form with finite gains (models/three_compartment_model.hpp).
 TEST(JointFatigueEvaluator, SustainedThreeCompartmentMatchesItsClosedForm) {
   const TaskSpec task = drilling_task(std::nullopt);
-  const JointFatigueEvaluator e("test", "three_compartment", MuscleGroup::kElbow, task,
-                                reporting_times(task));
+  const JointFatigueEvaluator e("test", "three_compartment", MuscleGroup::elbow, task, reporting_times(task));
   const auto p = models::three_compartment_parameters(models::ThreeCompartmentRegion::elbow);
   for (double f : {0.2, 0.3047, 0.5, 0.8}) {
     const double expected = models::three_compartment_sustained_endurance_finite_gain_s(p, f);
@@ -221,8 +220,8 @@ TEST(JointFatigueEvaluator, ErrorsNameTheJointAndTheModel) {
   const TaskSpec task = drilling_task(std::nullopt);
   const std::vector<double> times = reporting_times(task);
   try {
-    const JointFatigueEvaluator e("study.yaml: joint 'back'", "three_compartment", MuscleGroup::kGeneral,
-                                  task, times);
+    const JointFatigueEvaluator e("study.yaml: joint 'back'", "three_compartment", MuscleGroup::general, task,
+                                  times);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
@@ -231,12 +230,12 @@ TEST(JointFatigueEvaluator, ErrorsNameTheJointAndTheModel) {
     EXPECT_NE(what.find("muscle group 'general'"), std::string::npos) << what;
   }
   try {
-    const JointFatigueEvaluator e("study.yaml: joint 'x'", "hill", MuscleGroup::kShoulder, task, times);
+    const JointFatigueEvaluator e("study.yaml: joint 'x'", "hill", MuscleGroup::shoulder, task, times);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("expected one of: ma, ma_recovery"), std::string::npos) << e.what();
   }
-  const JointFatigueEvaluator ok("test", "ma", MuscleGroup::kShoulder, task, times);
+  const JointFatigueEvaluator ok("test", "ma", MuscleGroup::shoulder, task, times);
   EXPECT_THROW((void)evaluate(ok, 0.3, 0.0), std::invalid_argument);  // m must be > 0
   EXPECT_THROW((void)evaluate(ok, -0.1, 0.7), std::invalid_argument);
 }

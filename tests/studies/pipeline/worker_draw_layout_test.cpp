@@ -32,8 +32,8 @@ TEST(SingleDrawLayout, DrillingQuantitiesShareOneBlock) {
   // The paper's drilling task samples shoulder and elbow flexion strength and both groups' resistance.
   EXPECT_EQ(strength_draw(models::JointAction::shoulder_flexion).block, 0U);
   EXPECT_EQ(strength_draw(models::JointAction::elbow_flexion).block, 0U);
-  EXPECT_EQ(resistance_draw(models::MuscleGroup::kShoulder).block, 0U);
-  EXPECT_EQ(resistance_draw(models::MuscleGroup::kElbow).block, 0U);
+  EXPECT_EQ(resistance_draw(models::MuscleGroup::shoulder).block, 0U);
+  EXPECT_EQ(resistance_draw(models::MuscleGroup::elbow).block, 0U);
 }
 
 }  // namespace
