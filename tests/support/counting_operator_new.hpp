@@ -12,13 +12,14 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-void* operator new(std::size_t size) {
+// Neither is inlined: GCC 12's -Wmismatched-new-delete, seeing only one of the pair inlined into a caller,
+// warns of free() on a pointer from operator new (GoogleTest's test factory, sanitize preset at -O1) or of
+// operator delete on a pointer from malloc (std::vector at -O3), though the pair matches; under the presets'
+// -Werror that is an error.
+[[gnu::noinline]] void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-// Not inlined: once inlined into a `new T` ... `delete` pair (GoogleTest's test factory, at -O1), GCC 12's
-// -Wmismatched-new-delete sees free() on a pointer from operator new and warns, though this operator new
-// returns malloc's memory; an error under the presets' -Werror.
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t /*size*/) noexcept { std::free(p); }
