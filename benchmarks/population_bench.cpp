@@ -6,8 +6,8 @@
 
 #include "benchmarks/bench_support.hpp"
 
-#include "studies/runs/population_run.hpp"
 #include "studies/input/study_parser.hpp"
+#include "studies/runs/population_run.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "models/fatigue_model.hpp"
-#include "studies/runs/percentile_grid.hpp"
 #include "studies/input/study_parser.hpp"
+#include "studies/runs/percentile_grid.hpp"
 
 namespace ergopop::studies {
 namespace {

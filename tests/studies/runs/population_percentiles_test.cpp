@@ -10,10 +10,10 @@
 #include <cmath>
 #include <vector>
 
-#include "studies/runs/population_run.hpp"
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/worker_outcome.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
+#include "studies/runs/population_run.hpp"
 
 namespace ergopop::studies {
 namespace {

@@ -13,8 +13,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "studies/runs/population_run.hpp"
 #include "studies/input/study_parser.hpp"
+#include "studies/runs/population_run.hpp"
 #include "tests/support/critical_load.hpp"
 
 namespace ergopop::studies {
