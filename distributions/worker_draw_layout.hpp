@@ -21,6 +21,7 @@
 #include <cstdint>
 
 #include "distributions/philox_lanes.hpp"
+#include "distributions/worker_stream.hpp"
 
 namespace ergopop::distributions {
 
@@ -72,10 +73,9 @@ inline void worker_stream_block_lanes(std::uint64_t seed, std::uint64_t first_wo
   philox4x32_10(lanes, static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> kHalfBits));
 }
 
-// WorkerStream's uniform of each lane's 32-bit word, (w + 1/2)·2^−32 (distributions/worker_stream.hpp).
+// WorkerStream's uniform of each lane's 32-bit word (distributions/worker_stream.hpp).
 inline void uniforms_of_words(const std::array<std::uint32_t, kPhiloxLanes>& words, double* u) noexcept {
-  constexpr double kTwoToMinus32 = 1.0 / 4294967296.0;
-  for (std::size_t l = 0; l < kPhiloxLanes; ++l) u[l] = (static_cast<double>(words[l]) + 0.5) * kTwoToMinus32;
+  for (std::size_t l = 0; l < kPhiloxLanes; ++l) u[l] = uniform01_of_word(words[l]);
 }
 
 }  // namespace ergopop::distributions

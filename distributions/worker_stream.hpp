@@ -27,6 +27,12 @@
 
 namespace ergopop::distributions {
 
+// The stream's uniform of one 32-bit word, (w + 1/2)·2^−32 (see the layout above).
+[[nodiscard]] constexpr double uniform01_of_word(std::uint32_t word) noexcept {
+  constexpr double kTwoToMinus32 = 1.0 / 4294967296.0;
+  return (static_cast<double>(word) + 0.5) * kTwoToMinus32;
+}
+
 class WorkerStream {
   using Philox = r123::Philox4x32;  // 10 rounds
 
@@ -41,7 +47,7 @@ class WorkerStream {
   // Next uniform in (0, 1), never 0 or 1 (see the layout above).
   double uniform01() noexcept {
     if (next_word_ == kWordsPerBlock) refill();
-    return (static_cast<double>(words_[next_word_++]) + 0.5) * kTwoToMinus32;
+    return uniform01_of_word(words_[next_word_++]);
   }
 
   // Draws 4·block … 4·block + 3 of this stream in one Philox call, whatever has been drawn
@@ -53,8 +59,7 @@ class WorkerStream {
     counter.v[0] = block;
     const Philox::ctr_type words = Philox{}(counter, key_);
     std::array<double, kWordsPerBlock> out;
-    for (unsigned i = 0; i < kWordsPerBlock; ++i)
-      out[i] = (static_cast<double>(words.v[i]) + 0.5) * kTwoToMinus32;
+    for (unsigned i = 0; i < kWordsPerBlock; ++i) out[i] = uniform01_of_word(words.v[i]);
     return out;
   }
 
@@ -66,7 +71,6 @@ class WorkerStream {
 
  private:
   static constexpr int kHalfBits = 32;
-  static constexpr double kTwoToMinus32 = 1.0 / 4294967296.0;
 
   void refill() noexcept {
     words_ = Philox{}(counter_, key_);
