@@ -4,8 +4,10 @@
 #                                                (2 s at 30 Hz), as a BVH recording on a T-pose skeleton and
 #                                                as a CSV of joint angles with a 2 kg tool in the hand;
 #   studies/clips/assembly_cycle.{csv,bvh}       the assembly-line cycle of studies/assembly_line.yaml (20 s at
-#                                                50 Hz, tests/motion/assembly_cycle.hpp), as joint angles with
-#                                                the 5 kg part and as a BVH recording without loads.
+#                                                50 Hz, tests/motion/key_pose_clips.hpp), as joint angles with
+#                                                the 5 kg part and as a BVH recording without loads;
+#   studies/clips/drilling_move.csv              the 5 s move between two holes of studies/drilling_shift.yaml,
+#                                                the 5 kg drill in the hands.
 #
 #   scripts/generate_motion_clips.sh [BUILD_DIR]     (default: build/release, configured with cmake --preset release)
 set -euo pipefail
@@ -14,4 +16,4 @@ build=${1:-"$root/build/release"}
 cmake --build "$build" --target ergopop_generate_motion_clips
 mkdir -p "$root/tests/motion/data" "$root/studies/clips"
 "$build/tests/ergopop_generate_motion_clips" "$root/tests/motion/data" "$root/studies/clips"
-echo "wrote $root/tests/motion/data/reach_overhead.{bvh,csv} and $root/studies/clips/assembly_cycle.{csv,bvh}"
+echo "wrote $root/tests/motion/data/reach_overhead.{bvh,csv} and $root/studies/clips/{assembly_cycle.csv,assembly_cycle.bvh,drilling_move.csv}"
