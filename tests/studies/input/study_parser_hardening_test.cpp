@@ -8,47 +8,17 @@
 
 #include "studies/input/input_error.hpp"
 #include "studies/input/study_parser.hpp"
+#include "tests/studies/input/minimal_study.hpp"
 
 namespace ergopop::studies {
 namespace {
 
-const std::string kValid = R"(name: t
-task:
-  duration_s: 180
-  reporting_interval_s: 30
-  state:
-    posture_deg: {right_shoulder_flexion: 30}
-    loads:
-      - {point: right_hand, force_n: [0, 0, -24.525]}
-population:
-  reference_body: {stature_m: 1.759, mass_kg: 78.9}
-  male: {stature_m: 1.759, mass_kg: 78.9}
-joints:
-  - label: shoulder
-    joint: right_shoulder_flexion
-    muscle_group: shoulder
-    strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3047, cv: 0.2311}
-workers: 1000
-seed: 7
-)";
+using testing::replaced;
 
-std::string replaced(const std::string& from, const std::string& to) {
-  std::string text = kValid;
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
+// The message of the InputError that parsing `text` throws, or "" if it parses.
+std::string error_of(const std::string& text) { return testing::error_of<InputError>(text, "s.yaml"); }
 
-std::string error_of(const std::string& text) {
-  try {
-    (void)parse_study(text, "s.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(StudyParserHardening, TheBaseStudyParses) { EXPECT_EQ(error_of(kValid), ""); }
+TEST(StudyParserHardening, TheBaseStudyParses) { EXPECT_EQ(error_of(testing::kMinimalStudy), ""); }
 
 TEST(StudyParserHardening, NumbersArePlainDecimal) {
   EXPECT_EQ(error_of(replaced("workers: 1000", "workers: \"1000\"")),
@@ -84,7 +54,7 @@ TEST(StudyParserHardening, ImplausibleNumbersSayWhy) {
 
 TEST(StudyParserHardening, ValidationMeanWithinItsMinAndMax) {
   const std::string text =
-      kValid +
+      testing::kMinimalStudy +
       "validation:\n  joint: shoulder\n  cohort_size: 40\n  cohorts: 10\n  measured: {source: x, "
       "reduction_mean: 0.8, reduction_sd: 0.1, reduction_min: 0.3, reduction_max: 0.7, "
       "not_sustaining: 0}\n";
@@ -125,7 +95,7 @@ TEST(StudyParserHardening, RunawaySizesAreRefusedAtTheirLine) {
   std::string sigmas = "[0";
   for (int i = 1; i < 101; ++i) sigmas += ", 0";
   sigmas += "]";
-  EXPECT_EQ(error_of(kValid + "grid: {strength_sigmas: " + sigmas + "}\n")
+  EXPECT_EQ(error_of(testing::kMinimalStudy + "grid: {strength_sigmas: " + sigmas + "}\n")
                 .rfind("s.yaml:19:25: strength_sigmas: 101 entries; expected at most 100", 0),
             0U);
 }

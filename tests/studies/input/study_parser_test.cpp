@@ -7,46 +7,16 @@
 #include <string>
 
 #include "studies/input/builtin_studies.hpp"
+#include "tests/studies/input/minimal_study.hpp"
 
 namespace ergopop::studies {
 namespace {
 
-// A minimal valid study; tests replace one line to make it invalid.
-const std::string kValid = R"(name: t
-task:
-  duration_s: 180
-  reporting_interval_s: 30
-  state:
-    posture_deg: {right_shoulder_flexion: 30, right_elbow_flexion: 90}
-    loads:
-      - {point: right_hand, force_n: [0, 0, -24.525]}
-population:
-  reference_body: {stature_m: 1.759, mass_kg: 78.9}
-  male: {stature_m: 1.759, mass_kg: 78.9}
-joints:
-  - label: shoulder
-    joint: right_shoulder_flexion
-    muscle_group: shoulder
-    strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3047, cv: 0.2311}
-workers: 1000
-seed: 7
-)";
-
-std::string replaced(const std::string& from, const std::string& to) {
-  std::string text = kValid;
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
+using testing::replaced;
 
 // The message of the std::invalid_argument that parsing `text` throws, or "" if it parses.
 std::string error_of(const std::string& text) {
-  try {
-    (void)parse_study(text, "bad.yaml");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_of<std::invalid_argument>(text, "bad.yaml");
 }
 
 TEST(StudyParser, EveryShippedStudyParses) {
@@ -58,7 +28,7 @@ TEST(StudyParser, EveryShippedStudyParses) {
 }
 
 TEST(StudyParser, ValidStudyResolvesDefaultsFromThePaper) {
-  const Study s = parse_study(kValid, "ok.yaml");
+  const Study s = parse_study(testing::kMinimalStudy, "ok.yaml");
   EXPECT_EQ(s.workers, 1000U);
   EXPECT_EQ(s.seed, 7U);
   ASSERT_EQ(s.joints.size(), 1U);
@@ -119,9 +89,9 @@ TEST(StudyParser, MissingFileAndUnknownBuiltinAreErrors) {
 namespace ergopop::studies {
 namespace {
 
-// kValid with a second, elbow joint and a strength correlation block (`matrix` its rows).
+// testing::kMinimalStudy with a second, elbow joint and a strength correlation block (`matrix` its rows).
 std::string with_correlation(const std::string& actions, const std::string& matrix) {
-  std::string text = kValid;
+  std::string text = testing::kMinimalStudy;
   const std::string elbow = R"(  - label: elbow
     joint: right_elbow_flexion
     muscle_group: elbow
