@@ -5,22 +5,10 @@
 #   tests/bad_input/run_case.sh ERGOPOP_BINARY CASE_DIR
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 ERGOPOP_BINARY CASE_DIR" >&2
-  exit 2
-fi
-binary="$(realpath "$1")"
-case_dir="$(realpath "$2")"
-case_name="$(basename "$case_dir")"
-repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-for f in args expected_stderr expected_exit; do
-  [[ -f "$case_dir/$f" ]] || { echo "$case_name: missing $case_dir/$f" >&2; exit 2; }
-done
-mapfile -t args <"$case_dir/args"
+source "$(dirname "${BASH_SOURCE[0]}")/../case_prologue.sh"
+case_prologue "$#" "${1-}" "${2-}" expected_stderr expected_exit
 expected_exit="$(<"$case_dir/expected_exit")"
 
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 cd "$repo"
 code=0
 "$binary" "${args[@]}" >"$work/stdout" 2>"$work/stderr" </dev/null || code=$?

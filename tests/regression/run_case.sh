@@ -11,29 +11,12 @@
 # Regenerate the expected files only on purpose: scripts/regenerate_golden.sh.
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 ERGOPOP_BINARY CASE_DIR" >&2
-  exit 2
-fi
-# Absolute paths first: both arguments may be relative to the caller's directory, and we cd below.
-binary="$(realpath "$1")"
-case_dir="$(realpath "$2")"
-case_name="$(basename "$case_dir")"
-repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-
-[[ -x "$binary" ]] || { echo "$case_name: no executable $binary" >&2; exit 2; }
-for f in args expected_stdout; do
-  [[ -f "$case_dir/$f" ]] || { echo "$case_name: missing $case_dir/$f" >&2; exit 2; }
-done
-
-mapfile -t args <"$case_dir/args"
+source "$(dirname "${BASH_SOURCE[0]}")/../case_prologue.sh"
+case_prologue "$#" "${1-}" "${2-}" expected_stdout
 expected_code=0
 if [[ -f "$case_dir/expected_exit_code" ]]; then
   expected_code="$(<"$case_dir/expected_exit_code")"
 fi
-
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
 
 # From the repository root: the arguments' paths are relative to it, and ergopop echoes a study file's
 # path into its output, so any other directory would change the bytes.
