@@ -3,8 +3,8 @@
 #   tests/motion/data/reach_overhead.{bvh,csv}   the body model reaching overhead with the right arm and back
 #                                                (2 s at 30 Hz), as a BVH recording on a T-pose skeleton and
 #                                                as a CSV of joint angles with a 2 kg tool in the hand;
-#   studies/clips/assembly_cycle.{csv,bvh}       the assembly-line cycle of studies/assembly_line.yaml (20 s at
-#                                                50 Hz, tests/motion/key_pose_clips.hpp), as joint angles with
+#   studies/clips/assembly_cycle.{csv,bvh}       the assembly-line cycle of studies/assembly_line.yaml (its 14 s
+#                                                of work at 50 Hz, tests/motion/key_pose_clips.hpp), as joint angles with
 #                                                the 5 kg part and as a BVH recording without loads;
 #   studies/clips/drilling_move.csv              the 5 s move between two holes of studies/drilling_shift.yaml,
 #                                                the 5 kg drill in the hands.
