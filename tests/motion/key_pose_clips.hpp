@@ -8,8 +8,9 @@
 //     lets go and returns to standing (the study adds the wait for the next part as a rest); the 5 kg part's
 //     weight is carried half by each hand from the grasp to the release;
 //   drilling move (studies/clips/drilling_move.csv, studies/drilling_shift.yaml): the 5 s between two holes
-//     of the paper's drilling job, the drill (5 kg, half in each hand) carried from the drilling posture
-//     (shoulder flexion 30°, elbow flexion 90°) sideways and back to the same posture at the next hole.
+//     of the paper's drilling job, the drill (5 kg, half in each hand) held in the drilling posture
+//     (shoulder flexion 30°, elbow flexion 90°) while the trunk turns 12° along the junction and back: the
+//     arms keep their posture, so the shoulder and elbow torques are the hold's plus the small inertial part.
 //
 // A movement passes through key poses, each joint moving between consecutive keys along a minimum-jerk
 // profile s(u) = 10u³ − 15u⁴ + 6u⁵ (Flash & Hogan 1985, J Neurosci 5:1688), so that velocities and
@@ -39,13 +40,14 @@ inline constexpr double kAssemblyRelease_s = 11.0;
 struct KeyPose {
   double time_s;
   // Anatomical angles (deg) of the joints that move; the others stay at 0.
-  std::array<std::pair<std::string_view, double>, 10> angle_deg;
+  std::array<std::pair<std::string_view, double>, 11> angle_deg;
 };
 
 // A key pose at `t` (s): shoulder flexion, abduction and rotation, elbow flexion, lumbar and thoracic
 // flexion, knee and hip flexion, ankle dorsiflexion (both sides alike) and neck flexion, in degrees.
-inline KeyPose key_pose(double t, double shoulder, double abduction, double rotation, double elbow,
-                        double lumbar, double thoracic, double knee, double hip, double ankle, double neck) {
+inline KeyPose key_pose(double t, double trunk_rotation, double shoulder, double abduction, double rotation,
+                        double elbow, double lumbar, double thoracic, double knee, double hip, double ankle,
+                        double neck) {
   return KeyPose{t,
                  {{{"shoulder_flexion", shoulder},
                    {"shoulder_abduction", abduction},
@@ -56,13 +58,14 @@ inline KeyPose key_pose(double t, double shoulder, double abduction, double rota
                    {"hip_flexion", hip},
                    {"ankle_dorsiflexion", ankle},
                    {"neck_flexion", neck},
+                   {"thoracic_rotation", trunk_rotation},
                    {"shoulder_rotation", rotation}}}};
 }
 
 inline const std::vector<KeyPose>& assembly_keys() {
   const auto pose = [](double t, double shoulder, double abduction, double elbow, double lumbar,
                        double thoracic, double knee, double hip, double ankle, double neck) {
-    return key_pose(t, shoulder, abduction, 10, elbow, lumbar, thoracic, knee, hip, ankle, neck);
+    return key_pose(t, 0, shoulder, abduction, 10, elbow, lumbar, thoracic, knee, hip, ankle, neck);
   };
   static const std::vector<KeyPose> keys{
       pose(0.0, 5, 8, 20, 0, 0, 0, 0, 0, 0),          // standing, arms at the sides
@@ -81,9 +84,9 @@ inline constexpr double kDrillMass_kg = 5.0;
 
 inline const std::vector<KeyPose>& drilling_move_keys() {
   static const std::vector<KeyPose> keys{
-      key_pose(0.0, 30, 0, 0, 90, 0, 0, 0, 0, 0, 0),   // the paper's drilling posture, at a hole
-      key_pose(2.5, 24, 12, 0, 80, 5, 0, 0, 0, 0, 0),  // carried sideways along the junction
-      key_pose(5.0, 30, 0, 0, 90, 0, 0, 0, 0, 0, 0),   // at the next hole
+      key_pose(0.0, 0, 30, 0, 0, 90, 0, 0, 0, 0, 0, 0),   // the paper's drilling posture, at a hole
+      key_pose(2.5, 12, 30, 0, 0, 90, 0, 0, 0, 0, 0, 0),  // the trunk turned along the junction
+      key_pose(5.0, 0, 30, 0, 0, 90, 0, 0, 0, 0, 0, 0),   // at the next hole
   };
   return keys;
 }
@@ -101,7 +104,8 @@ inline models::JointVector key_pose_at(const std::vector<KeyPose>& keys, double 
   for (std::size_t i = 0; i < from.angle_deg.size(); ++i) {
     const double deg = from.angle_deg[i].second + s * (to.angle_deg[i].second - from.angle_deg[i].second);
     const std::string_view action = from.angle_deg[i].first;
-    const bool axial = action == "lumbar_flexion" || action == "thoracic_flexion" || action == "neck_flexion";
+    const bool axial = action == "lumbar_flexion" || action == "thoracic_flexion" ||
+                       action == "neck_flexion" || action == "thoracic_rotation";
     if (axial) {
       a(models::joint_index(action)) = deg * kDeg;
       continue;
