@@ -27,6 +27,7 @@ struct TorquesOptions {
   double mass_kg = models::kProjectReferenceMale.mass_kg;
   std::string format = "csv";
   std::string output;
+  std::string report;  // --report FILE.html
   bool force = false;
   bool angles = false;
   motion::SavitzkyGolay smoother;
@@ -56,12 +57,16 @@ RecordedMotion read_motion(const TorquesOptions& options) {
 
 void run_torques(const TorquesOptions& options) {
   if (!options.output.empty()) reports::check_output_target(options.output, options.force);
+  if (!options.report.empty()) reports::check_output_target(options.report, options.force);
   const models::BodyModel body = models::BodyModel::build({options.stature_m, options.mass_kg});
   const auto [clip, rates] = read_motion(options);
   const std::vector<models::JointVector> torques = motion::anatomical_torques(body, clip, rates);
   const reports::TorqueSeries series{body, clip, options.smoother, torques, options.angles};
   const std::string text =
       options.format == "json" ? reports::render_torques_json(series) : reports::render_torques_csv(series);
+  // The report first, as `ergopop run` does: a report that cannot be written leaves no text output behind.
+  if (!options.report.empty())
+    reports::write_output_file(options.report, reports::render_torques_html(series), options.force);
   if (options.output.empty()) {
     reports::write_standard_output(text);
   } else {
@@ -86,7 +91,9 @@ void add_torques_command(CLI::App& app) {
       ->check(CLI::IsMember({"csv", "json"}))
       ->capture_default_str();
   cmd->add_option("--output", options->output, "Write to this file instead of standard output");
-  cmd->add_flag("--force", options->force, "Overwrite --output if it exists");
+  cmd->add_option("--report", options->report,
+                  "Also write an HTML report: the posture, each loaded joint's torque over time, the peaks");
+  cmd->add_flag("--force", options->force, "Overwrite --output and --report if they exist");
   cmd->add_flag("--angles", options->angles, "Also print every joint's angle (degrees) used at each frame");
   cmd->add_option("--sg-window", options->smoother.window_frames,
                   "Savitzky-Golay window for rates and accelerations, frames (odd)")

@@ -14,7 +14,9 @@ namespace ergopop::reports {
 namespace {
 
 constexpr double kViewWidth = 340.0;  // SVG units per view
-constexpr double kViewHeight = 420.0;
+constexpr double kMinViewHeight = 420.0;  // a standing body with room for the title
+// Above the highest segment end: the head's circle and the view's title.
+constexpr double kHeadroom = 60.0;
 constexpr double kPixelsPerMetre = 190.0;
 // Arrow length per newton of load: a 24.5 N half-drill reads as 0.25 m, a tenth of a newton still shows.
 constexpr double kArrowMetresPerNewton = 0.01;
@@ -27,11 +29,12 @@ struct View {
   double offset_x;
   bool side;
   double floor_z;
+  double height;  // of the figure, SVG units: taller than kMinViewHeight when the hands reach overhead
   [[nodiscard]] double x(const Eigen::Vector3d& p) const {
     return offset_x + kViewWidth / 2 + kPixelsPerMetre * (side ? p.x() : p.y());
   }
   [[nodiscard]] double y(const Eigen::Vector3d& p) const {
-    return kViewHeight - 30 - kPixelsPerMetre * (p.z() - floor_z);
+    return height - 30 - kPixelsPerMetre * (p.z() - floor_z);
   }
 };
 
@@ -43,7 +46,7 @@ void draw_view(std::string& out, const View& v, const std::string& title,
       num(v.offset_x + kViewWidth / 2), html_escape(title));
   out += fmt::format(
       "<path class=\"floor\" d=\"M{} {}L{} {}\" stroke=\"rgb(150,150,150)\" stroke-width=\"1\"/>\n",
-      num(v.offset_x + 20), num(kViewHeight - 30), num(v.offset_x + kViewWidth - 20), num(kViewHeight - 30));
+      num(v.offset_x + 20), num(v.height - 30), num(v.offset_x + kViewWidth - 20), num(v.height - 30));
   std::string d;
   for (const SegmentLine& s : lines)
     d += fmt::format("M{} {}L{} {}", num(v.x(s.start_m)), num(v.y(s.start_m)), num(v.x(s.end_m)),
@@ -115,19 +118,24 @@ std::string stick_figure_svg(const std::string& id, const models::BodyModel& bod
   const models::FramePoses poses = models::forward_kinematics(body, state.q());
   const std::vector<models::ExternalWrench> loads = models::resolve_loads(body, state.loads);
   double floor_z = 0.0;
-  for (const SegmentLine& s : lines) floor_z = std::min({floor_z, s.start_m.z(), s.end_m.z()});
+  double top_z = 0.0;
+  for (const SegmentLine& s : lines) {
+    floor_z = std::min({floor_z, s.start_m.z(), s.end_m.z()});
+    top_z = std::max({top_z, s.start_m.z(), s.end_m.z()});
+  }
+  const double height = std::max(kMinViewHeight, 30 + kPixelsPerMetre * (top_z - floor_z) + kHeadroom);
   std::string out = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" id=\"{}\" class=\"plot posture\" viewBox=\"0 0 {} {}\" "
       "width=\"{}\" height=\"{}\" font-family=\"DejaVu Sans, Arial, sans-serif\" role=\"img\" "
       "aria-label=\"posture, front and side view\">\n<rect width=\"{}\" height=\"{}\" fill=\"white\"/>\n",
-      html_escape(id), 2 * kViewWidth, kViewHeight, 2 * kViewWidth, kViewHeight, 2 * kViewWidth, kViewHeight);
-  draw_view(out, View{0.0, false, floor_z}, "front (worker's left on the right)", lines, loads, poses, body);
-  draw_view(out, View{kViewWidth, true, floor_z}, "side (from the right, forward to the right)", lines, loads,
+      html_escape(id), 2 * kViewWidth, height, 2 * kViewWidth, height, 2 * kViewWidth, height);
+  draw_view(out, View{0.0, false, floor_z, height}, "front (worker's left on the right)", lines, loads, poses, body);
+  draw_view(out, View{kViewWidth, true, floor_z, height}, "side (from the right, forward to the right)", lines, loads,
             poses, body);
   out += fmt::format(
       "<text x=\"10\" y=\"{}\" font-size=\"11\">{:.3f} m, {:.1f} kg; arrows: external loads, {:g} m per 100 "
       "N</text>\n",
-      num(kViewHeight - 8), body.anthropometry().stature_m, body.anthropometry().mass_kg,
+      num(height - 8), body.anthropometry().stature_m, body.anthropometry().mass_kg,
       100 * kArrowMetresPerNewton);
   return out + "</svg>\n";
 }

@@ -4,5 +4,5 @@ add_test(NAME browser.report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.sh $<TARGET_FILE:ergopop>
                  ${CMAKE_CURRENT_BINARY_DIR}/report_in_browser
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-# Four browser starts of a few seconds each on a loaded machine; minutes mean a hang.
+# Six browser starts of a few seconds each on a loaded machine; minutes mean a hang.
 set_tests_properties(browser.report PROPERTIES LABELS browser TIMEOUT 300)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The HTML reports rendered by a real browser (Debian's chromium, headless): for `ergopop run` and
-# `ergopop validate`, every <svg> of the file is in the rendered DOM with drawn (non-empty) paths, the page
+# The HTML reports rendered by a real browser (Debian's chromium, headless): for `ergopop run`,
+# `ergopop validate` and `ergopop torques`, every <svg> of the file is in the rendered DOM with drawn (non-empty) paths, the page
 # logs nothing to the console (no error, no refused request: the page's policy forbids every request), and
 # a screenshot is taken.
 #   usage: report_in_browser.sh ERGOPOP_EXE OUT_DIR
@@ -18,6 +18,7 @@ mkdir -p "$out"
 
 "$exe" run drilling --workers 20000 --quiet --report "$out/run.html" >/dev/null
 "$exe" validate --cohorts 2000 --quiet --report "$out/validate.html" >/dev/null
+"$exe" torques studies/clips/assembly_cycle.csv --report "$out/torques.html" >/dev/null
 
 status=0
 fail() {
@@ -25,7 +26,7 @@ fail() {
   status=1
 }
 
-for page in run validate; do
+for page in run validate torques; do
   html="$out/$page.html"
   # A fresh profile per invocation, so that nothing a previous run left changes what the browser does.
   flags=(--headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking
