@@ -13,7 +13,7 @@ namespace ergopop::reports {
 
 namespace {
 
-constexpr double kViewWidth = 340.0;  // SVG units per view
+constexpr double kViewWidth = 340.0;      // SVG units per view
 constexpr double kMinViewHeight = 420.0;  // a standing body with room for the title
 // Above the highest segment end: the head's circle and the view's title.
 constexpr double kHeadroom = 60.0;
@@ -129,9 +129,10 @@ std::string stick_figure_svg(const std::string& id, const models::BodyModel& bod
       "width=\"{}\" height=\"{}\" font-family=\"DejaVu Sans, Arial, sans-serif\" role=\"img\" "
       "aria-label=\"posture, front and side view\">\n<rect width=\"{}\" height=\"{}\" fill=\"white\"/>\n",
       html_escape(id), 2 * kViewWidth, height, 2 * kViewWidth, height, 2 * kViewWidth, height);
-  draw_view(out, View{0.0, false, floor_z, height}, "front (worker's left on the right)", lines, loads, poses, body);
-  draw_view(out, View{kViewWidth, true, floor_z, height}, "side (from the right, forward to the right)", lines, loads,
-            poses, body);
+  draw_view(out, View{0.0, false, floor_z, height}, "front (worker's left on the right)", lines, loads, poses,
+            body);
+  draw_view(out, View{kViewWidth, true, floor_z, height}, "side (from the right, forward to the right)",
+            lines, loads, poses, body);
   out += fmt::format(
       "<text x=\"10\" y=\"{}\" font-size=\"11\">{:.3f} m, {:.1f} kg; arrows: external loads, {:g} m per 100 "
       "N</text>\n",
