@@ -27,7 +27,8 @@ class FatigueModel {
 
   // Remaining capacity F_cem(t)/MVC (1 = fresh) at each time of `times_s` (seconds from the
   // start of the history, ascending); times past the history's end continue its last segment.
-  virtual void capacity(LoadHistory history, std::span<const double> times_s, std::span<double> out) const = 0;
+  virtual void capacity(LoadHistory history, std::span<const double> times_s,
+                        std::span<double> out) const = 0;
 
   // First time (s) at which the capacity falls to the load being held, i.e. the worker can no
   // longer sustain it; kNeverExhausted if that does not happen within the history.

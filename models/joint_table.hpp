@@ -21,17 +21,17 @@ inline constexpr int kWorldParent = -1;
 // One completed row of Table 1. Distances are fractions of stature H (the body scales them).
 struct JointRow {
   std::string_view name;
-  int parent;       // index of a(j), or kWorldParent
-  int u;            // Table 1's u_j: 1 on the rows that open a branch (they carry γ_j, b_j)
-  int sigma;        // σ_j: 0 = revolute (all 28)
+  int parent;  // index of a(j), or kWorldParent
+  int u;       // Table 1's u_j: 1 on the rows that open a branch (they carry γ_j, b_j)
+  int sigma;   // σ_j: 0 = revolute (all 28)
   double gamma_rad;
   double b_per_h;
   double alpha_rad;
   double d_per_h;
   double r_per_h;
-  double q_ini_rad;      // q at the reference posture (anatomical angles all 0)
-  int anatomical_sign;   // q = q_ini + anatomical_sign · anatomical angle
-  double lower_deg;      // anatomical range of motion, degrees
+  double q_ini_rad;     // q at the reference posture (anatomical angles all 0)
+  int anatomical_sign;  // q = q_ini + anatomical_sign · anatomical angle
+  double lower_deg;     // anatomical range of motion, degrees
   double upper_deg;
 };
 
