@@ -62,9 +62,10 @@ add_subdirectory(browser)
 # The include rule of docs/architecture.md, "Layers": no layer includes a layer above it, and only the layers
 # that link yaml-cpp, fmt and nlohmann-json include them. Needs nothing built.
 add_test(NAME layers.include_rule COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.include_rule PROPERTIES LABELS layers TIMEOUT 60)
 # Every C++ source formatted by the project's .clang-format (scripts/check_format.sh).
 add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
-set_tests_properties(layers.include_rule PROPERTIES LABELS layers TIMEOUT 60)
+set_tests_properties(style.clang_format PROPERTIES LABELS style TIMEOUT 120)
 
 # The generator of the shipped example motion clips (scripts/generate_motion_clips.sh); not a test.
 add_executable(ergopop_generate_motion_clips motion/generate_motion_clips.cpp)
