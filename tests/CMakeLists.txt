@@ -67,10 +67,15 @@ set_tests_properties(layers.include_rule PROPERTIES LABELS layers TIMEOUT 60)
 add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
 set_tests_properties(style.clang_format PROPERTIES LABELS style TIMEOUT 120)
 
-# The generator of the shipped example motion clips (scripts/generate_motion_clips.sh); not a test.
+# The generator of the shipped motion clips (scripts/generate_motion_clips.sh), and the test that the shipped
+# clips are what it writes.
 add_executable(ergopop_generate_motion_clips motion/generate_motion_clips.cpp)
 target_link_libraries(ergopop_generate_motion_clips PRIVATE ergopop::motion ergopop_warnings)
 target_include_directories(ergopop_generate_motion_clips PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME motion.shipped_clips_as_generated
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/motion/check_shipped_clips.sh
+                 $<TARGET_FILE:ergopop_generate_motion_clips>)
+set_tests_properties(motion.shipped_clips_as_generated PROPERTIES TIMEOUT 60)
 
 # Output safety and signals of the binary (tests/app/output_safety_test.sh): /dev/full, a closed pipe, SIGINT.
 add_test(NAME app.output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/output_safety_test.sh $<TARGET_FILE:ergopop>)
