@@ -23,10 +23,11 @@ namespace ergopop::models {
 
 class DynamicTorqueBasis {
  public:
-  // MDH coordinates q (rad), rates q̇ (rad/s), accelerations q̈ (rad/s²), loads by named point. Throws
+  // MDH coordinates q (rad), rates q̇ (rad/s), accelerations q̈ (rad/s²), loads by named point, what
+  // carries the body (with BodySupport::standing the feet also carry the inertial forces). Throws
   // std::invalid_argument on unknown points or non-finite values.
   DynamicTorqueBasis(const JointVector& q, const JointVector& qd, const JointVector& qdd,
-                     std::span<const LoadSpec> loads);
+                     std::span<const LoadSpec> loads, BodySupport support = BodySupport::pelvis);
 
   // Torques (N·m, sense of q, Table 1 order) for a worker of this stature and mass. No checks: hot path.
   [[nodiscard]] JointVector torques(double stature_m, double mass_kg) const {

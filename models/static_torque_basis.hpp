@@ -8,15 +8,19 @@
 #include <span>
 
 #include "models/body_point.hpp"
+#include "models/body_support.hpp"
 #include "models/joint_table.hpp"
 
 namespace ergopop::models {
 
 class StaticTorqueBasis {
  public:
-  // q: MDH joint coordinates (rad); loads by named point. Throws std::invalid_argument on unknown points or
-  // non-finite values.
-  StaticTorqueBasis(const JointVector& q, std::span<const LoadSpec> loads);
+  // q: MDH joint coordinates (rad); loads by named point; what carries the body. Throws
+  // std::invalid_argument on unknown points or non-finite values. With BodySupport::standing the ground
+  // reaction is linear in the loads with coefficients set by the contact points (∝ H), so the torques keep
+  // this form exactly (models/ground_reaction.hpp).
+  StaticTorqueBasis(const JointVector& q, std::span<const LoadSpec> loads,
+                    BodySupport support = BodySupport::pelvis);
 
   // Torque of joint `joint` (N·m, sense of q) for a worker of this stature and mass. No checks: hot path.
   [[nodiscard]] double torque_nm(int joint, double stature_m, double mass_kg) const {

@@ -13,11 +13,12 @@ namespace ergopop::models {
 namespace {
 
 JointVector full_newton_euler(double stature_m, double mass_kg, const JointVector& q, const JointVector& qd,
-                              const JointVector& qdd, const std::vector<LoadSpec>& loads) {
+                              const JointVector& qdd, const std::vector<LoadSpec>& loads,
+                              BodySupport support = BodySupport::pelvis) {
   const BodyModel body = BodyModel::build({stature_m, mass_kg});
   const std::vector<ExternalWrench> wrenches = resolve_loads(body, loads);
   InverseDynamicsWorkspace ws(body);
-  return inverse_dynamics(body, q, qd, qdd, wrenches, ws);
+  return inverse_dynamics(body, q, qd, qdd, wrenches, ws, kGravityWorld, support);
 }
 
 TEST(DynamicTorqueBasis, EqualsFullNewtonEulerForSeveralBodiesAndStates) {
@@ -36,6 +37,26 @@ TEST(DynamicTorqueBasis, EqualsFullNewtonEulerForSeveralBodiesAndStates) {
       for (int j = 0; j < kJointCount; ++j) {
         EXPECT_NEAR(fast(j), expected(j), 1e-9 * scale) << joint_name(j) << " H=" << h << " M=" << m;
       }
+    }
+  }
+}
+
+// Standing: the feet carry the inertial forces too, and the d terms stay exact.
+TEST(DynamicTorqueBasis, StandingEqualsFullNewtonEulerWithGroundReaction) {
+  std::mt19937 rng(43);
+  const std::vector<LoadSpec> loads{{"right_hand", {-24.5, 3.0, -24.525}, Eigen::Vector3d::Zero()},
+                                    {"left_hand", Eigen::Vector3d::Zero(), {0.5, -1.2, 2.0}}};
+  for (int state = 0; state < 4; ++state) {
+    const JointVector q = q_from_anatomical(testing::random_anatomical(rng));
+    const JointVector qd = testing::random_vector(rng, 3.0);
+    const JointVector qdd = testing::random_vector(rng, 20.0);
+    const DynamicTorqueBasis basis(q, qd, qdd, loads, BodySupport::standing);
+    for (const auto& [h, m] : {std::pair{1.50, 45.0}, {1.755, 78.0}, {1.90, 120.0}, {2.05, 62.0}}) {
+      const JointVector expected = full_newton_euler(h, m, q, qd, qdd, loads, BodySupport::standing);
+      const JointVector fast = basis.torques(h, m);
+      const double scale = expected.cwiseAbs().maxCoeff();
+      for (int j = 0; j < kJointCount; ++j)
+        EXPECT_NEAR(fast(j), expected(j), 1e-9 * scale) << joint_name(j) << " H=" << h << " M=" << m;
     }
   }
 }

@@ -29,6 +29,7 @@ TEST(InverseDynamicsAllocation, CallsDoNotAllocate) {
   for (int i = 0; i < 10; ++i) {
     q(11) += 0.01;
     sum += inverse_dynamics(body, q, qd, qdd, loads, ws).sum();
+    sum += inverse_dynamics(body, q, qd, qdd, loads, ws, kGravityWorld, BodySupport::standing).sum();
     sum += basis.torques(1.7 + 0.01 * i, 70.0).sum();
   }
   const long during = g_allocations.load() - before;

@@ -12,12 +12,12 @@ namespace ergopop::models {
 namespace {
 
 JointVector full_newton_euler(double stature_m, double mass_kg, const JointVector& q,
-                              const std::vector<LoadSpec>& loads) {
+                              const std::vector<LoadSpec>& loads, BodySupport support = BodySupport::pelvis) {
   const BodyModel body = BodyModel::build({stature_m, mass_kg});
   const std::vector<ExternalWrench> wrenches = resolve_loads(body, loads);
   InverseDynamicsWorkspace ws(body);
   const JointVector zero = JointVector::Zero();
-  return inverse_dynamics(body, q, zero, zero, wrenches, ws);
+  return inverse_dynamics(body, q, zero, zero, wrenches, ws, kGravityWorld, support);
 }
 
 TEST(StaticTorqueBasis, EqualsFullNewtonEulerForSeveralBodies) {
@@ -35,6 +35,33 @@ TEST(StaticTorqueBasis, EqualsFullNewtonEulerForSeveralBodies) {
     for (int j = 0; j < kJointCount; ++j) {
       EXPECT_NEAR(fast(j), expected(j), 1e-9 * scale) << joint_name(j) << " H=" << h << " M=" << m;
       EXPECT_DOUBLE_EQ(basis.torque_nm(j, h, m), fast(j));
+    }
+  }
+}
+
+// Standing on the feet (models/ground_reaction.hpp): the ground reaction is linear in the loads with
+// coefficients fixed by the contact points, so the basis stays exact.
+TEST(StaticTorqueBasis, StandingEqualsFullNewtonEulerWithGroundReaction) {
+  std::mt19937 rng(29);
+  const std::vector<LoadSpec> loads{{"right_hand", {-24.5, 3.0, -24.525}, Eigen::Vector3d::Zero()},
+                                    {"left_elbow", {0.0, 10.0, -5.0}, Eigen::Vector3d::Zero()},
+                                    {"left_hand", Eigen::Vector3d::Zero(), {0.5, -1.2, 2.0}}};
+  for (int trial = 0; trial < 3; ++trial) {
+    const JointVector q = q_from_anatomical(testing::random_anatomical(rng));
+    const StaticTorqueBasis basis(q, loads, BodySupport::standing);
+    for (const auto& [h, m] : {std::pair{1.50, 45.0}, {1.755, 78.0}, {1.90, 120.0}, {2.05, 62.0}}) {
+      const JointVector expected = full_newton_euler(h, m, q, loads, BodySupport::standing);
+      const JointVector fast = basis.torques(h, m);
+      const double scale = expected.cwiseAbs().maxCoeff();
+      for (int j = 0; j < kJointCount; ++j)
+        EXPECT_NEAR(fast(j), expected(j), 1e-9 * scale) << joint_name(j) << " H=" << h << " M=" << m;
+      // The support changes the leg torques, not the arms'.
+      const JointVector hanging = full_newton_euler(h, m, q, loads);
+      EXPECT_NEAR(fast(joint_index("right_elbow_flexion")), hanging(joint_index("right_elbow_flexion")),
+                  1e-9 * scale);
+      EXPECT_GT(
+          std::abs(fast(joint_index("right_knee_flexion")) - hanging(joint_index("right_knee_flexion"))),
+          1.0);
     }
   }
 }

@@ -1,0 +1,140 @@
+// Standing support (models/ground_reaction.hpp, BodySupport::standing in models/inverse_dynamics.hpp):
+// the split rule's own identities, the balance of the whole body, and a stance worked by hand.
+#include "models/ground_reaction.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+#include "models/inverse_dynamics.hpp"
+#include "tests/models/body_test_support.hpp"
+
+namespace ergopop::models {
+namespace {
+
+using Eigen::Vector3d;
+
+TEST(GroundReaction, SplitCarriesTheResultantAndRollMomentGoesToTheForces) {
+  const Vector3d right{0.05, -0.09, -0.9};
+  const Vector3d left{0.02, 0.08, -0.92};
+  const Vector3d force{12.0, -3.0, 700.0};
+  const Vector3d moment{25.0, -40.0, 3.0};
+  const GroundReaction r = split_ground_reaction(force, moment, right, left);
+  // Force and moment (about the world origin) add up to the resultant.
+  EXPECT_NEAR((r.right.force_n + r.left.force_n - force).norm(), 0.0, 1e-12);
+  const Vector3d total_moment =
+      right.cross(r.right.force_n) + r.right.couple_nm + left.cross(r.left.force_n) + r.left.couple_nm;
+  EXPECT_NEAR((total_moment - moment).norm(), 0.0, 1e-11);
+  // Horizontal force halved; couples equal and without a component across the line of the feet.
+  EXPECT_NEAR(r.right.force_n.x(), 6.0, 1e-12);
+  EXPECT_NEAR(r.left.force_n.y(), -1.5, 1e-12);
+  const Vector3d n = (right - left).cross(Vector3d::UnitZ());
+  EXPECT_NEAR(r.right.couple_nm.dot(n), 0.0, 1e-12);
+  EXPECT_NEAR((r.right.couple_nm - r.left.couple_nm).norm(), 0.0, 1e-15);
+}
+
+TEST(GroundReaction, VerticalLoadIsSplitByTheLeverRule) {
+  // A 600 N weight at y = 0.03 between feet at y = -0.1 (right) and y = +0.1 (left): by the lever rule the
+  // right foot carries (0.1 - 0.03) / 0.2 = 35 % = 210 N, the left 390 N.
+  const Vector3d weight_point{0.04, 0.03, 0.0};
+  const Vector3d force{0.0, 0.0, 600.0};  // what the ground must supply
+  const Vector3d moment = weight_point.cross(force);
+  const GroundReaction r = split_ground_reaction(force, moment, {0.0, -0.1, -0.9}, {0.0, 0.1, -0.9});
+  EXPECT_NEAR(r.right.force_n.z(), 210.0, 1e-9);
+  EXPECT_NEAR(r.left.force_n.z(), 390.0, 1e-9);
+}
+
+// Whole-body balance: gravity of every segment, the loads and both ground reactions sum to zero, force and
+// moment, about two different points (a static posture, so no momentum changes).
+TEST(StandingSupport, WholeBodyBalances) {
+  std::mt19937 rng(7);
+  const BodyModel body = BodyModel::build({1.72, 81.0});
+  const std::vector<LoadSpec> specs{{"right_hand", {-30.0, 8.0, -49.0}, Vector3d::Zero()},
+                                    {"left_hand", Vector3d::Zero(), {1.5, -2.0, 0.7}},
+                                    {"left_elbow", {0.0, 12.0, -5.0}, Vector3d::Zero()}};
+  const std::vector<ExternalWrench> loads = resolve_loads(body, specs);
+  for (int trial = 0; trial < 4; ++trial) {
+    const JointVector q = q_from_anatomical(testing::random_anatomical(rng));
+    InverseDynamicsWorkspace ws(body);
+    const JointVector zero = JointVector::Zero();
+    const JointVector tau =
+        inverse_dynamics(body, q, zero, zero, loads, ws, kGravityWorld, BodySupport::standing);
+    const FramePoses poses = forward_kinematics(body, q);
+    for (const Vector3d& about : {Vector3d{0.0, 0.0, 0.0}, Vector3d{0.3, -0.7, 1.1}}) {
+      Vector3d force = Vector3d::Zero();
+      Vector3d moment = Vector3d::Zero();
+      const auto add = [&](const Vector3d& at, const Vector3d& f, const Vector3d& couple) {
+        force += f;
+        moment += (at - about).cross(f) + couple;
+      };
+      double weight = 0.0;
+      for (const Segment& s : body.segments()) {
+        add(world_position(poses, testing::segment_com(body, s)), s.mass_kg * kGravityWorld,
+            Vector3d::Zero());
+        weight += s.mass_kg * kGravity_m_s2;
+      }
+      for (const ExternalWrench& load : loads)
+        add(world_position(poses, load.point), load.force_world_n, load.moment_world_nm);
+      for (const FootReaction* foot : {&ws.ground_reaction().right, &ws.ground_reaction().left})
+        add(foot->contact_world_m, foot->force_n, foot->couple_nm);
+      EXPECT_NEAR(force.norm(), 0.0, 1e-10 * weight);
+      EXPECT_NEAR(moment.norm(), 0.0, 1e-10 * weight);
+    }
+    // Nothing is left for the world at the pelvis: the root joint carries no torque.
+    EXPECT_NEAR(tau(0), 0.0, 1e-10 * body.total_mass_kg());
+  }
+}
+
+// Quiet upright stance (every anatomical angle 0, legs vertical, feet forward) holding a 10 kg box in front,
+// 5 kg at each hand's centre, both elbows flexed 90° (upper arms hanging, forearms and hands horizontal
+// forward). H = 1.75 m, M = 70 kg, segment table (models/segment_table.hpp): forearm 0.146 H = 0.2555 m,
+// hand 0.108 H = 0.189 m; each arm 5.1 % of M, forearm 33.3 % and hand 11.8 % of it: m_fa = 1.18881 kg,
+// m_h = 0.42126 kg. Everything but the forearms, hands, box and feet lies on the vertical line through the
+// hips, knees and ankles (x = 0). By symmetry each foot carries half the weight W and half the pitch moment
+// W·x̄ about the ankle line, x̄ the centre of mass: the moment each ankle must hold is ½ W x̄ less its own
+// foot's weight moment, and ½ W x̄ = g [m_fa L_fa/2 + (m_h + 5)(L_fa + L_h/2)] + g m_foot L_foot/2, so
+//   |τ_ankle| = g [m_fa L_fa/2 + (m_h + 5)(L_fa + L_h/2)]
+//             = 9.81 × [1.18881 × 0.12775 + 5.42126 × 0.35] = 9.81 × 2.049311 = 20.1037 N·m,
+// the moment of one arm with its half box about the ankle. The knee and the hip hold the same moment (the
+// shank and thigh are on the line; the leg below the hip adds only the foot, which cancels again).
+// The box in front tips the body forward: plantarflexors at the ankle, hip extensors; the ground reaction
+// passes in front of the straight knee, which must hold it with a flexor moment.
+TEST(StandingSupport, UprightStanceWithABoxMatchesTheHandCalculation) {
+  const double h = 1.75;
+  const double m = 70.0;
+  const double l_fa = 0.146 * h;
+  const double l_h = 0.108 * h;
+  const double m_fa = m * 0.051 * 0.333;
+  const double m_h = m * 0.051 * 0.118;
+  const double box_half_kg = 5.0;
+  const double expected = 9.81 * (m_fa * l_fa / 2.0 + (m_h + box_half_kg) * (l_fa + l_h / 2.0));
+  EXPECT_NEAR(expected, 20.1037, 5e-4);
+
+  JointVector angle = JointVector::Zero();
+  angle(joint_index("right_elbow_flexion")) = 90.0 * testing::kRadPerDeg;
+  angle(joint_index("left_elbow_flexion")) = 90.0 * testing::kRadPerDeg;
+  const BodyModel body = BodyModel::build({h, m});
+  const Vector3d box_half{0.0, 0.0, -box_half_kg * 9.81};
+  const std::vector<LoadSpec> specs{{"right_hand", box_half, Vector3d::Zero()},
+                                    {"left_hand", box_half, Vector3d::Zero()}};
+  const std::vector<ExternalWrench> loads = resolve_loads(body, specs);
+  InverseDynamicsWorkspace ws(body);
+  const JointVector zero = JointVector::Zero();
+  const JointVector tau = anatomical_torque(inverse_dynamics(
+      body, q_from_anatomical(angle), zero, zero, loads, ws, kGravityWorld, BodySupport::standing));
+  for (const char* side : {"right_", "left_"}) {
+    const std::string s(side);
+    EXPECT_NEAR(tau(joint_index(s + "ankle_dorsiflexion")), -expected, 1e-9) << s;  // plantarflexor
+    EXPECT_NEAR(tau(joint_index(s + "knee_flexion")), expected, 1e-9) << s;         // flexor
+    EXPECT_NEAR(tau(joint_index(s + "hip_flexion")), -expected, 1e-9) << s;         // extensor
+  }
+  // Each foot carries half the weight of body and box.
+  const double weight = (m + 2.0 * box_half_kg) * 9.81;
+  EXPECT_NEAR(ws.ground_reaction().right.force_n.z(), weight / 2.0, 1e-9);
+  EXPECT_NEAR(ws.ground_reaction().left.force_n.z(), weight / 2.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace ergopop::models
