@@ -102,6 +102,8 @@ nlohmann::ordered_json study_to_json(const Study& study) {
   if (study.task.schedule)
     out["task"]["schedule"] = {{"work_s", study.task.schedule->work_s},
                                {"rest_s", study.task.schedule->rest_s}};
+  // Absent: the paper's fixed pelvis.
+  if (study.task.support == models::BodySupport::standing) out["task"]["support"] = "standing";
   if (study.validation) {
     const ValidationSpec& v = *study.validation;
     out["validation"] = {{"joint", v.joint},

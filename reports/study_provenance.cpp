@@ -64,6 +64,8 @@ Table study_table(const Study& s, const std::string& strength_provenance, const 
                     loads.empty() ? "" : "; ", l.point, l.force_world_n.x(), l.force_world_n.y(),
                     l.force_world_n.z(), l.moment_world_nm.x(), l.moment_world_nm.y(), l.moment_world_nm.z());
   add(t, "loads (world axes: X forward, Y left, Z up)", loads.empty() ? "none" : loads);
+  if (s.task.support == models::BodySupport::standing)
+    add(t, "support", "standing: the feet carry the body and the loads (ground reactions)");
   add(t, "women in the population", fmt::format("{:g} %", 100.0 * s.population.female_fraction));
   add(t, "men's stature and mass", anthropometry(s.population.male));
   if (s.population.female_fraction > 0.0)
@@ -130,9 +132,14 @@ std::vector<std::string> run_assumptions(const Study& s) {
       "independently "
       "(`models/fatigue_resistance.hpp`).");
   out.emplace_back(
-      "Table 1 of the paper is incomplete; how its gaps were completed is stated in "
-      "`models/joint_table.cpp`. "
-      "Gravity 9.81 m/s² along −Z; the pelvis is fixed.");
+      std::string("Table 1 of the paper is incomplete; how its gaps were completed is stated in "
+                  "`models/joint_table.cpp`. ") +
+      (s.task.support == models::BodySupport::standing
+           ? "Gravity 9.81 m/s² along −Z; the body stands: the feet carry its weight and the loads, split "
+             "between the feet by the lever rule sideways and halved otherwise "
+             "(`models/ground_reaction.hpp`); "
+             "whether the centre of pressure stays under the feet is not checked."
+           : "Gravity 9.81 m/s² along −Z; the pelvis is fixed."));
   if (!s.population.male.fixed() || (s.population.female_fraction > 0.0 && !s.population.female.fixed()))
     out.emplace_back(fmt::format(
         "Stature and log mass are correlated at {:g} (men): an assumption, no printed coefficient could be "

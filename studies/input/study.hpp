@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "models/body_support.hpp"
 #include "studies/input/posture_file.hpp"
 
 namespace ergopop::studies {
@@ -103,6 +104,8 @@ struct WorkRestSchedule {
 
 struct TaskSpec {
   TaskState state;
+  // What carries the body (models/body_support.hpp): the fixed pelvis (the paper's) or the feet.
+  models::BodySupport support = models::BodySupport::pelvis;
   double duration_s = 0.0;
   double reporting_interval_s = 0.0;
   std::optional<WorkRestSchedule> schedule;

@@ -354,8 +354,14 @@ ValidationSpec parse_validation(const YamlInput& in, const YAML::Node& node,
 }
 
 TaskSpec parse_task(const YamlInput& in, const YAML::Node& node) {
-  in.require_map(node, "task", {"duration_s", "reporting_interval_s", "state", "schedule"});
+  in.require_map(node, "task", {"duration_s", "reporting_interval_s", "state", "schedule", "support"});
   TaskSpec t;
+  if (const YAML::Node support = node["support"]) {
+    const std::string name = in.text(support, "task.support");
+    if (name != "pelvis" && name != "standing")
+      in.fail(support, "expected task.support pelvis or standing, got '" + name + "'");
+    t.support = models::parse_body_support(name);
+  }
   t.duration_s = in.number_in(in.required(node, "duration_s"), "duration_s", 1e-3, kMaxDurationS);
   const YAML::Node interval = in.required(node, "reporting_interval_s");
   t.reporting_interval_s = in.number_in(interval, "reporting_interval_s", 1e-3, t.duration_s);

@@ -80,7 +80,7 @@ StaticTaskModel::StaticTaskModel(const Study& study) {
     throw InputError(study.source + ": a study reports at most " + std::to_string(kMaxReportedJoints) +
                      " joints, got " + std::to_string(study.joints.size()));
   const models::JointVector q = models::q_from_anatomical(study.task.state.angle_rad);
-  const models::StaticTorqueBasis basis(q, study.task.state.loads);
+  const models::StaticTorqueBasis basis(q, study.task.state.loads, study.task.support);
   // Torques in the anatomical sense of each joint (positive = the torque a flexion moment makes).
   const models::JointVector a = models::anatomical_torque(basis.gravity_per_m_kg());
   const models::JointVector b = models::anatomical_torque(basis.force_per_m());
