@@ -242,7 +242,10 @@ std::string fatigue_line(const Study& s) {
   out += fmt::format(" (endurance evaluated up to {:g} s)", endurance_horizon_s(s.task));
   out += ". Fatigue model:";
   for (std::size_t i = 0; i < s.joints.size(); ++i)
-    out += fmt::format("{} {} `{}`", i == 0 ? "" : ",", s.joints[i].label, s.joints[i].fatigue_model);
+    out += fmt::format("{} {} `{}`{}", i == 0 ? "" : ",", s.joints[i].label, s.joints[i].fatigue_model,
+                       s.joints[i].recovery_rate_per_min ? fmt::format(" (R = {:g} min⁻¹, set by the study)",
+                                                                       *s.joints[i].recovery_rate_per_min)
+                                                         : std::string());
   return out + ".";
 }
 
@@ -256,6 +259,16 @@ TableDocument run_document(const RunResult& result) {
                                   s.source, s.seed, s.workers, s.task.duration_s,
                                   s.task.reporting_interval_s));
   doc.notes.push_back(fmt::format("Strength: {}", result.strength_provenance));
+  // Only when the feet carry the body: the paper's fixed pelvis keeps its output unchanged.
+  if (s.task.support == models::BodySupport::standing)
+    doc.notes.push_back(
+        "Support: standing. The feet carry the body's weight and the loads (ground reactions split between "
+        "the "
+        "feet by the lever rule sideways and halved otherwise, `models/ground_reaction.hpp`), so hip, knee "
+        "and "
+        "ankle torques are those of a standing person; whether the centre of pressure stays under the feet "
+        "is "
+        "not checked.");
   const bool by_model = needs_general_fatigue_path(s);
   if (by_model) doc.notes.push_back(fatigue_line(s));
   doc.sections.push_back(met_section(result.grid, by_model));

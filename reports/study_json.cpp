@@ -65,6 +65,8 @@ nlohmann::ordered_json study_to_json(const Study& study) {
                       {"strength", strength_json(j.strength)},
                       {"fatigue_resistance_min", resistance},
                       {"fatigue_model", j.fatigue_model}});
+    // Absent: the default R = 2.4 min⁻¹ of models/ma_recovery_model.hpp.
+    if (j.recovery_rate_per_min) joints.back()["recovery_rate_per_min"] = *j.recovery_rate_per_min;
   }
   const PopulationSpec& p = study.population;
   nlohmann::ordered_json population = {

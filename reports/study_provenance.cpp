@@ -7,6 +7,7 @@
 
 #include <ergopop/version.hpp>
 
+#include "models/anthropometric_population.hpp"
 #include "models/joint_table.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/pipeline/task_load_history.hpp"
@@ -25,8 +26,11 @@ std::string anthropometry(const AnthropometryLaw& law) {
   return fmt::format(
       "stature N({:.3f}, {:.3f}) m, mass lognormal (median {:.1f} kg, log SD {:.3f}), correlation of stature "
       "and "
-      "log mass {:g}{}",
+      "log mass {:g}{}{}",
       law.stature_mean_m, law.stature_sd_m, std::exp(law.mass_log_mean), law.mass_log_sd, law.correlation,
+      law.correlation == models::kAssumedStatureMassCorrelation
+          ? " (an assumption: no published coefficient confirmed, docs/sources.md)"
+          : " (set by the study)",
       law.set.empty() ? "" : fmt::format(" (fitted to the set `{}`)", law.set));
 }
 
@@ -112,7 +116,10 @@ Table joint_models_table(const Study& s) {
       law += std::isfinite(m.upper_min) ? fmt::format(" truncated to [{:g}, {:g}]", m.lower_min, m.upper_min)
                                         : fmt::format(" truncated to m > {:g}", m.lower_min);
     t.add_row({Cell::text(j.label), Cell::text(j.joint_name), Cell::text(j.muscle_group),
-               Cell::text(strength), Cell::text(law), Cell::text(j.fatigue_model)});
+               Cell::text(strength), Cell::text(law),
+               Cell::text(j.recovery_rate_per_min
+                              ? fmt::format("{} (R = {:g} min⁻¹)", j.fatigue_model, *j.recovery_rate_per_min)
+                              : j.fatigue_model)});
   }
   return t;
 }
@@ -156,12 +163,25 @@ std::vector<std::string> run_assumptions(const Study& s) {
                     "evaluated up to {:g} s "
                     "(∞ beyond); the MET moments cover the workers exhausted within that horizon.",
                     endurance_horizon_s(s.task)));
-  bool recovery = false;
-  for (const OutcomeJointSpec& j : s.joints) recovery = recovery || j.fatigue_model == "ma_recovery";
-  if (recovery)
+  bool recovery_default = false;
+  std::string recovery_set;
+  for (const OutcomeJointSpec& j : s.joints) {
+    if (j.fatigue_model != "ma_recovery") continue;
+    if (!j.recovery_rate_per_min)
+      recovery_default = true;
+    else
+      recovery_set +=
+          fmt::format("{}{} {:g} min⁻¹", recovery_set.empty() ? "" : ", ", j.label, *j.recovery_rate_per_min);
+  }
+  if (recovery_default)
     out.emplace_back(
         "Ma et al.'s recovery rate R = 2.4 min⁻¹ is read in a quotation of Ma et al. 2010, not in the paper "
         "(`models/ma_recovery_model.hpp`).");
+  if (!recovery_set.empty())
+    out.emplace_back(
+        fmt::format("The Ma recovery rate R is set by the study ({}) instead of the default "
+                    "2.4 min⁻¹ (read in a quotation of Ma et al. 2010).",
+                    recovery_set));
   return out;
 }
 

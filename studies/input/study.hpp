@@ -48,6 +48,9 @@ struct OutcomeJointSpec {
   FatigueResistanceLaw resistance;
   // A name of models::kFatigueModelNames; "ma" (the paper's model) unless the study says otherwise.
   std::string fatigue_model = "ma";
+  // "ma_recovery"'s recovery rate R (min⁻¹) when the study sets it; absent: models::kMaRecoveryRatePerMin
+  // (2.4, read in a quotation of Ma et al. 2010: an assumption, docs/sources.md).
+  std::optional<double> recovery_rate_per_min;
   // "file:line:col" of the joint's entry in the study, so that errors raised after parsing name the place.
   std::string source_location;
 };

@@ -31,6 +31,11 @@ constexpr unsigned long long kMaxWorkers = 10'000'000'000ULL;
 // Longest task a study may describe: a working week, far beyond any static hold.
 constexpr double kMaxDurationS = 7 * 24 * 3600.0;
 
+// The range of a study's Ma recovery rate R, min⁻¹ [choice]: from a recovery time constant of 1000 min to one
+// of 0.6 s, wide around the default 2.4 (docs/sources.md, "Input limits").
+constexpr double kMinRecoveryRatePerMin = 1e-3;
+constexpr double kMaxRecoveryRatePerMin = 100.0;
+
 // At most this many reporting times (duration_s / reporting_interval_s): a week reported every 10 s.
 constexpr long long kMaxReportingTimes = 60'000;
 // At most this many σ per list of the percentile grid.
@@ -243,7 +248,8 @@ std::vector<OutcomeJointSpec> parse_joints(const YamlInput& in, const YAML::Node
   std::vector<OutcomeJointSpec> joints;
   for (const YAML::Node& j : node) {
     in.require_map(j, "a joint",
-                   {"label", "joint", "muscle_group", "strength", "fatigue_resistance_min", "fatigue_model"});
+                   {"label", "joint", "muscle_group", "strength", "fatigue_resistance_min", "fatigue_model",
+                    "recovery_rate_per_min"});
     OutcomeJointSpec spec;
     spec.source_location = in.location_of(j);
     spec.label = in.name(in.required(j, "label"), "label");
@@ -261,6 +267,12 @@ std::vector<OutcomeJointSpec> parse_joints(const YamlInput& in, const YAML::Node
         for (std::string_view n : names) valid += (valid.empty() ? "" : ", ") + std::string(n);
         in.fail(model, "unknown fatigue model '" + spec.fatigue_model + "'; expected one of: " + valid);
       }
+    }
+    if (const YAML::Node rate = j["recovery_rate_per_min"]) {
+      if (spec.fatigue_model != models::MaRecoveryModel::kName)
+        in.fail(rate, "recovery_rate_per_min has no effect unless fatigue_model is ma_recovery");
+      spec.recovery_rate_per_min =
+          in.number_in(rate, "recovery_rate_per_min", kMinRecoveryRatePerMin, kMaxRecoveryRatePerMin);
     }
     for (const OutcomeJointSpec& earlier : joints)
       if (earlier.label == spec.label) in.fail(j["label"], "duplicate joint label '" + spec.label + "'");

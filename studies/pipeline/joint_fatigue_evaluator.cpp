@@ -51,7 +51,7 @@ bool needs_general_fatigue_path(const Study& study) {
 
 JointFatigueEvaluator::JointFatigueEvaluator(const std::string& context, const std::string& model_name,
                                              models::MuscleGroup group, const TaskSpec& task,
-                                             std::span<const double> times_s)
+                                             std::span<const double> times_s, double recovery_rate_per_min)
     : model_name_(model_name),
       horizon_s_(endurance_horizon_s(task)),
       unit_history_(unit_load_history(task)),
@@ -62,6 +62,7 @@ JointFatigueEvaluator::JointFatigueEvaluator(const std::string& context, const s
     covered_s += unit_history_[capacity_segments_].duration_s;
     ++capacity_segments_;
   }
+  recovery_rate_per_min_ = recovery_rate_per_min;
   if (task.schedule) {
     work_s_ = task.schedule->work_s;
     rest_s_ = task.schedule->rest_s;
@@ -69,6 +70,7 @@ JointFatigueEvaluator::JointFatigueEvaluator(const std::string& context, const s
   try {
     models::FatigueModelParameters parameters;
     parameters.fatigue_resistance_min = models::kPaperFatigueResistance[0].resistance.mean_min;
+    parameters.recovery_rate_per_min = recovery_rate_per_min;
     if (model_name == models::MaFatigueModel::kName) {
       kind_ = Kind::ma;
     } else if (model_name == models::MaRecoveryModel::kName) {
@@ -180,8 +182,8 @@ bool JointFatigueEvaluator::never_exhausted_by_cycles(double relative_load,
   // c*·a > f means no phase ever brings the capacity down to the load (models/ma_recovery_model.hpp).
   const double end_of_work =
       std::exp(-relative_load * work_s_ / (fatigue_resistance_min * models::ma::kSecondsPerMinute));
-  return models::ma_recovery::cyclic_work_start_capacity(
-             relative_load, work_s_, rest_s_, fatigue_resistance_min, models::kMaRecoveryRatePerMin) *
+  return models::ma_recovery::cyclic_work_start_capacity(relative_load, work_s_, rest_s_,
+                                                         fatigue_resistance_min, recovery_rate_per_min_) *
              end_of_work >
          relative_load;
 }
@@ -200,7 +202,7 @@ double JointFatigueEvaluator::evaluate(double relative_load, double fatigue_resi
     model.capacity(scratch.first(capacity_segments_), times_s_, capacity_out);
     endurance_s = model.endurance_s(scratch);
   } else {
-    const models::MaRecoveryModel model(fatigue_resistance_min);
+    const models::MaRecoveryModel model(fatigue_resistance_min, recovery_rate_per_min_);
     model.capacity(scratch.first(capacity_segments_), times_s_, capacity_out);
     endurance_s = never_exhausted_by_cycles(f, fatigue_resistance_min) ? models::kNeverExhausted
                                                                        : model.endurance_s(scratch);
@@ -216,7 +218,8 @@ std::vector<JointFatigueEvaluator> make_joint_fatigue_evaluators(const Study& st
     const ReportedJoint& joint = model.joints()[j];
     evaluators.emplace_back(study.joints[j].source_location + ": joint '" + joint.label + "'",
                             study.joints[j].fatigue_model, model.groups()[joint.group_slot], study.task,
-                            times);
+                            times,
+                            study.joints[j].recovery_rate_per_min.value_or(models::kMaRecoveryRatePerMin));
   }
   return evaluators;
 }

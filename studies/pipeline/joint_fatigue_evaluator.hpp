@@ -31,6 +31,7 @@
 
 #include "models/fatigue_model.hpp"
 #include "models/fatigue_resistance.hpp"
+#include "models/ma_recovery_model.hpp"
 #include "models/three_compartment_parameters.hpp"
 #include "studies/input/study.hpp"
 #include "studies/pipeline/static_task_model.hpp"
@@ -57,8 +58,10 @@ class JointFatigueEvaluator {
   // Built once per study and joint (it allocates; for the 3CC it integrates the table). `times_s`: the
   // reporting times, ascending, within the task. Throws std::invalid_argument for an unknown model name or a
   // muscle group the model has no parameters for; the message starts with `context` (file and joint).
+  // `recovery_rate_per_min`: R of "ma_recovery" (min⁻¹); other models ignore it.
   JointFatigueEvaluator(const std::string& context, const std::string& model_name, models::MuscleGroup group,
-                        const TaskSpec& task, std::span<const double> times_s);
+                        const TaskSpec& task, std::span<const double> times_s,
+                        double recovery_rate_per_min = models::kMaRecoveryRatePerMin);
 
   [[nodiscard]] const std::string& model_name() const { return model_name_; }
   // Segments of the scratch history evaluate() needs.
@@ -93,6 +96,7 @@ class JointFatigueEvaluator {
   double horizon_s_ = 0.0;
   double work_s_ = models::kNeverExhausted;  // the schedule's work phase; ∞ for a sustained hold
   double rest_s_ = 0.0;
+  double recovery_rate_per_min_ = models::kMaRecoveryRatePerMin;
   std::vector<models::LoadSegment> unit_history_;
   std::vector<double> times_s_;
   // Tabulated models: the nodes by ascending load and their capacities, [node · time_count() + t].

@@ -1,0 +1,57 @@
+// recovery_rate_per_min: read for an ma_recovery joint within [1e-3, 100] min⁻¹, refused elsewhere with the
+// file, line and column.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "studies/input/study_parser.hpp"
+
+namespace ergopop::studies {
+namespace {
+
+std::string study_with(const std::string& joint_lines) {
+  return R"(name: t
+task:
+  duration_s: 180
+  reporting_interval_s: 30
+  state:
+    posture_deg: {right_elbow_flexion: 90}
+population:
+  reference_body: {stature_m: 1.759, mass_kg: 78.9}
+  male: {stature_m: 1.759, mass_kg: 78.9}
+joints:
+  - label: elbow
+    joint: right_elbow_flexion
+    muscle_group: elbow
+    strength: {model: calibrated, action: elbow_flexion, relative_load_at_mean: 0.2, cv: 0.2}
+)" + joint_lines +
+         "workers: 1000\nseed: 7\n";
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    (void)parse_study(text, "bad.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RecoveryRateInput, ReadForMaRecoveryOnly) {
+  const Study s =
+      parse_study(study_with("    fatigue_model: ma_recovery\n    recovery_rate_per_min: 1.2\n"), "s.yaml");
+  EXPECT_EQ(s.joints.front().recovery_rate_per_min, 1.2);
+  EXPECT_FALSE(parse_study(study_with("    fatigue_model: ma_recovery\n"), "s.yaml")
+                   .joints.front()
+                   .recovery_rate_per_min);
+  EXPECT_EQ(error_of(study_with("    recovery_rate_per_min: 1.2\n")),
+            "bad.yaml:15:28: recovery_rate_per_min has no effect unless fatigue_model is ma_recovery");
+  EXPECT_NE(error_of(study_with("    fatigue_model: ma_recovery\n    recovery_rate_per_min: 0\n"))
+                .find("bad.yaml:16:28"),
+            std::string::npos);
+  EXPECT_NE(error_of(study_with("    fatigue_model: ma_recovery\n    recovery_rate_per_min: 101\n")), "");
+}
+
+}  // namespace
+}  // namespace ergopop::studies
