@@ -87,6 +87,22 @@ void population_rows(CsvWriter& csv, const PopulationSummary& p) {
   }
 }
 
+// Percent capable (studies/runs/percent_capable.hpp), as in the JSON and Markdown: only for joints with a
+// published strength, so calibrated studies' CSV is unchanged.
+void percent_capable_rows(CsvWriter& csv, const std::vector<CapableJoint>& capable) {
+  constexpr std::string_view section = "population.percent_capable";
+  for (const CapableJoint& c : capable) {
+    csv.add(section, c.label, "", "action", c.action);
+    csv.add(section, c.label, "", "model", c.model);
+    csv.add(section, c.label, "", "fraction_capable", value_text(c.fraction_capable));
+    csv.add(section, c.label, "", "strength_p5_nm", value_text(c.strength_p5_nm));
+    csv.add(section, c.label, "", "strength_p50_nm", value_text(c.strength_p50_nm));
+    csv.add(section, c.label, "", "strength_p95_nm", value_text(c.strength_p95_nm));
+    csv.add(section, c.label, "", "required_torque_p50_nm", value_text(c.torque_p50_nm));
+    csv.add(section, c.label, "", "required_torque_p95_nm", value_text(c.torque_p95_nm));
+  }
+}
+
 }  // namespace
 
 std::string render_csv(const RunResult& result) {
@@ -107,6 +123,7 @@ std::string render_csv(const RunResult& result) {
       csv.add("run", j.label, "", "fatigue_model", j.fatigue_model);
   grid_rows(csv, result.grid);
   population_rows(csv, result.population);
+  percent_capable_rows(csv, result.capable);
   return csv.take();
 }
 
