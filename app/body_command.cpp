@@ -28,14 +28,16 @@ struct BodyOptions {
   double mass_kg = kDefaultMass_kg;
   std::string posture_file;
   std::string format = "table";
+  std::string support = "pelvis";
 };
 
 void run_body(const BodyOptions& options) {
   const models::BodyModel body = models::BodyModel::build({options.stature_m, options.mass_kg});
   std::optional<studies::TaskState> state;
   if (!options.posture_file.empty()) state = studies::load_task_state_file(options.posture_file);
-  const std::string text = options.format == "json" ? reports::render_body_json(body, state)
-                                                    : reports::render_body_table(body, state);
+  const models::BodySupport support = models::parse_body_support(options.support);
+  const std::string text = options.format == "json" ? reports::render_body_json(body, state, support)
+                                                    : reports::render_body_table(body, state, support);
   reports::write_standard_output(text);
 }
 
@@ -52,6 +54,10 @@ void add_body_command(CLI::App& app) {
   cmd->add_option("--posture", options->posture_file,
                   "YAML posture file: posture_deg, velocity_deg_s, acceleration_deg_s2, loads");
   cmd->add_option("--format", options->format, "Output format")->check(CLI::IsMember({"table", "json"}));
+  cmd->add_option("--support", options->support,
+                  "What carries the body for the torques: pelvis (fixed, default) or standing (the feet)")
+      ->check(CLI::IsMember({"pelvis", "standing"}))
+      ->needs("--posture");
   cmd->callback([options] { run_body(*options); });
 }
 

@@ -1,6 +1,6 @@
-// `ergopop torques MOTION [--stature M] [--mass KG] [--format csv|json] [--output FILE] [--angles]`: the
-// joint torques of one worker at every frame of a recorded motion (motion/motion_file.hpp), by Newton-Euler
-// with Savitzky-Golay rates and accelerations.
+// `ergopop torques MOTION [--stature M] [--mass KG] [--format csv|json] [--output FILE] [--angles]
+// [--support pelvis|standing]`: the joint torques of one worker at every frame of a recorded motion
+// (motion/motion_file.hpp), by Newton-Euler with Savitzky-Golay rates and accelerations.
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -33,6 +33,7 @@ struct TorquesOptions {
   std::string bvh_unit = "cm";
   std::string bvh_up = "y";
   std::string bvh_mapping;
+  std::string support = "pelvis";
 };
 
 // The motion layer sits below studies/input and refuses a malformed file, mapping or smoother with
@@ -58,8 +59,9 @@ void run_torques(const TorquesOptions& options) {
   if (!options.output.empty()) reports::check_output_target(options.output, options.force);
   const models::BodyModel body = models::BodyModel::build({options.stature_m, options.mass_kg});
   const auto [clip, rates] = read_motion(options);
-  const std::vector<models::JointVector> torques = motion::anatomical_torques(body, clip, rates);
-  const reports::TorqueSeries series{body, clip, options.smoother, torques, options.angles};
+  const models::BodySupport support = models::parse_body_support(options.support);
+  const std::vector<models::JointVector> torques = motion::anatomical_torques(body, clip, rates, support);
+  const reports::TorqueSeries series{body, clip, options.smoother, torques, options.angles, support};
   const std::string text =
       options.format == "json" ? reports::render_torques_json(series) : reports::render_torques_csv(series);
   if (options.output.empty()) {
@@ -101,6 +103,9 @@ void add_torques_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--bvh-mapping", options->bvh_mapping,
                   "BVH node names of the body's landmarks (default: the shipped data/bvh_mapping.txt)");
+  cmd->add_option("--support", options->support,
+                  "What carries the body: pelvis (fixed, default) or standing (the feet carry it)")
+      ->check(CLI::IsMember({"pelvis", "standing"}));
   cmd->callback([options] { run_torques(*options); });
 }
 

@@ -11,13 +11,16 @@
 
 namespace ergopop::motion {
 
-// Anatomical torques (N·m, positive = the muscles act toward positive anatomical angles), one per frame.
-std::vector<models::JointVector> anatomical_torques(const models::BodyModel& body, const MotionClip& clip,
-                                                    const JointRates& rates);
+// Anatomical torques (N·m, positive = the muscles act toward positive anatomical angles), one per frame;
+// `support`: what carries the body (models/body_support.hpp).
+std::vector<models::JointVector> anatomical_torques(
+    const models::BodyModel& body, const MotionClip& clip, const JointRates& rates,
+    models::BodySupport support = models::BodySupport::pelvis);
 
 // The torque basis of every frame (torques in the sense of q: models::anatomical_torque converts). Allocates;
 // about 20 Newton-Euler evaluations per frame, once per clip.
-std::vector<models::DynamicTorqueBasis> per_frame_torque_basis(const MotionClip& clip,
-                                                               const JointRates& rates);
+std::vector<models::DynamicTorqueBasis> per_frame_torque_basis(
+    const MotionClip& clip, const JointRates& rates,
+    models::BodySupport support = models::BodySupport::pelvis);
 
 }  // namespace ergopop::motion

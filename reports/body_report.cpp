@@ -49,14 +49,16 @@ nlohmann::ordered_json matrix_json(const Eigen::Matrix3d& m) {
 
 }  // namespace
 
-models::JointVector anatomical_joint_torques(const models::BodyModel& body, const TaskState& state) {
+models::JointVector anatomical_joint_torques(const models::BodyModel& body, const TaskState& state,
+                                             models::BodySupport support) {
   const std::vector<models::ExternalWrench> loads = models::resolve_loads(body, state.loads);
   models::InverseDynamicsWorkspace ws(body);
-  return models::anatomical_torque(
-      models::inverse_dynamics(body, state.q(), state.qd(), state.qdd(), loads, ws));
+  return models::anatomical_torque(models::inverse_dynamics(body, state.q(), state.qd(), state.qdd(), loads,
+                                                            ws, models::kGravityWorld, support));
 }
 
-std::string render_body_table(const models::BodyModel& body, const std::optional<TaskState>& state) {
+std::string render_body_table(const models::BodyModel& body, const std::optional<TaskState>& state,
+                              models::BodySupport support) {
   const models::Anthropometry& a = body.anthropometry();
   std::string out = program_version_line() + "\n\n";
   out += fmt::format(
@@ -88,8 +90,10 @@ std::string render_body_table(const models::BodyModel& body, const std::optional
         row.d_per_h * h, row.r_per_h * h, row.q_ini_rad, row.lower_deg, row.upper_deg);
   }
   if (state) {
-    const models::JointVector torque = anatomical_joint_torques(body, *state);
+    const models::JointVector torque = anatomical_joint_torques(body, *state, support);
     out += "\nJoint torques (anatomical sense: positive acts toward positive angles)\n";
+    if (support == models::BodySupport::standing)
+      out += "Support: standing (the feet carry the body and the loads, models/ground_reaction.hpp)\n";
     out += fmt::format("{:>2} {:<26} {:>10} {:>12}\n", "j", "name", "angle_deg", "torque_nm");
     for (int j = 0; j < models::kJointCount; ++j) {
       out += fmt::format("{:>2} {:<26} {:>10.2f} {:>12.4f}\n", j + 1, models::joint_name(j),
@@ -99,7 +103,8 @@ std::string render_body_table(const models::BodyModel& body, const std::optional
   return out;
 }
 
-std::string render_body_json(const models::BodyModel& body, const std::optional<TaskState>& state) {
+std::string render_body_json(const models::BodyModel& body, const std::optional<TaskState>& state,
+                             models::BodySupport support) {
   const models::Anthropometry& a = body.anthropometry();
   nlohmann::ordered_json doc;
   doc["ergopop_version"] = kVersion;
@@ -126,7 +131,9 @@ std::string render_body_json(const models::BodyModel& body, const std::optional<
   nlohmann::ordered_json joints = nlohmann::ordered_json::array();
   const auto& rows = models::joint_table();
   const std::optional<models::JointVector> torque =
-      state ? std::optional(anatomical_joint_torques(body, *state)) : std::nullopt;
+      state ? std::optional(anatomical_joint_torques(body, *state, support)) : std::nullopt;
+  // Absent: the paper's fixed pelvis.
+  if (state && support == models::BodySupport::standing) doc["support"] = "standing";
   for (int j = 0; j < models::kJointCount; ++j) {
     const auto& row = rows[j];
     const double h = a.stature_m;

@@ -6,16 +6,22 @@
 #include <string>
 
 #include "models/body_model.hpp"
+#include "models/body_support.hpp"
 #include "studies/input/posture_file.hpp"
 
 namespace ergopop::reports {
 
 // Joint torques of `state` on `body` in the anatomical sense (positive = the muscles act toward positive
 // anatomical angles, e.g. a flexion moment), N·m, Table 1 order.
-models::JointVector anatomical_joint_torques(const models::BodyModel& body, const studies::TaskState& state);
+// `support`: what carries the body (models/body_support.hpp); the default is the paper's fixed pelvis.
+models::JointVector anatomical_joint_torques(const models::BodyModel& body, const studies::TaskState& state,
+                                             models::BodySupport support = models::BodySupport::pelvis);
 
-std::string render_body_table(const models::BodyModel& body, const std::optional<studies::TaskState>& state);
+// With a state and BodySupport::standing the torque section says so (JSON: "support": "standing").
+std::string render_body_table(const models::BodyModel& body, const std::optional<studies::TaskState>& state,
+                              models::BodySupport support = models::BodySupport::pelvis);
 // JSON keys carry units (length_m, mass_kg, torque_nm, ...); joints are listed in Table 1 order.
-std::string render_body_json(const models::BodyModel& body, const std::optional<studies::TaskState>& state);
+std::string render_body_json(const models::BodyModel& body, const std::optional<studies::TaskState>& state,
+                             models::BodySupport support = models::BodySupport::pelvis);
 
 }  // namespace ergopop::reports

@@ -61,16 +61,18 @@ std::string render_torques_json(const TorqueSeries& series) {
     }
     frames.push_back(std::move(frame));
   }
-  const Json out = {{"ergopop_version", kVersion},
-                    {"ergopop_source_commit", kSourceCommit},
-                    {"motion_file", series.clip.source},
-                    {"stature_m", series.body.anthropometry().stature_m},
-                    {"mass_kg", series.body.anthropometry().mass_kg},
-                    {"savitzky_golay",
-                     {{"window_frames", series.smoother.window_frames}, {"order", series.smoother.order}}},
-                    {"joints", std::move(joints)},
-                    {"joints_held_at_zero", std::move(not_in_file)},
-                    {"frames", std::move(frames)}};
+  Json out = {{"ergopop_version", kVersion},
+              {"ergopop_source_commit", kSourceCommit},
+              {"motion_file", series.clip.source},
+              {"stature_m", series.body.anthropometry().stature_m},
+              {"mass_kg", series.body.anthropometry().mass_kg},
+              {"savitzky_golay",
+               {{"window_frames", series.smoother.window_frames}, {"order", series.smoother.order}}},
+              {"joints", std::move(joints)},
+              {"joints_held_at_zero", std::move(not_in_file)},
+              {"frames", std::move(frames)}};
+  // Absent: the paper's fixed pelvis.
+  if (series.support == models::BodySupport::standing) out["support"] = "standing";
   return out.dump(kJsonIndent) + "\n";
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "models/body_model.hpp"
+#include "models/body_support.hpp"
 #include "motion/motion_clip.hpp"
 #include "motion/savitzky_golay.hpp"
 
@@ -18,6 +19,7 @@ struct TorqueSeries {
   const motion::SavitzkyGolay& smoother;
   const std::vector<models::JointVector>& torque_nm;  // anatomical, per frame
   bool with_angles = false;
+  models::BodySupport support = models::BodySupport::pelvis;  // JSON "support" when standing
 };
 
 std::string render_torques_csv(const TorqueSeries& series);
