@@ -11,7 +11,7 @@ namespace {
 
 TEST(StandingStudy, LegsAndElbowAreLoadedInTheirActionsDirection) {
   // Anatomical torques (positive = a flexion moment; models/joint_table.hpp): the box in front tips the
-  // body forward, so the hip extensors and the plantarflexors hold it; with the knees bent 20° the knee
+  // body forward, so the hip extensors and the plantarflexors hold it; with the knees bent 40° the knee
   // lies in front of the line of the ground reaction and the extensors hold it; the elbow flexors hold the
   // box. 1.50 m / 45 kg and 2.00 m / 120 kg bracket the 3dsspp_2016 workforce.
   const StaticTaskModel model(resolve_study("box_hold_standing"));
@@ -19,7 +19,8 @@ TEST(StandingStudy, LegsAndElbowAreLoadedInTheirActionsDirection) {
   for (const ReportedJoint& joint : model.joints()) {
     const double sign = joint.label == "elbow" ? 1.0 : -1.0;
     for (const auto& [h, m] : {std::pair{1.50, 45.0}, {1.759, 78.9}, {2.00, 120.0}})
-      EXPECT_GT(sign * joint.torque_nm(h, m), 0.0) << joint.label << " H=" << h << " M=" << m << " tau=" << joint.torque_nm(h, m);
+      EXPECT_GT(sign * joint.torque_nm(h, m), 0.0)
+          << joint.label << " H=" << h << " M=" << m << " tau=" << joint.torque_nm(h, m);
   }
 }
 
