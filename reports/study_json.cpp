@@ -65,6 +65,8 @@ nlohmann::ordered_json study_to_json(const Study& study) {
                       {"strength", strength_json(j.strength)},
                       {"fatigue_resistance_min", resistance},
                       {"fatigue_model", j.fatigue_model}});
+    // Absent: the default R = 2.4 min⁻¹ of models/ma_recovery_model.hpp.
+    if (j.recovery_rate_per_min) joints.back()["recovery_rate_per_min"] = *j.recovery_rate_per_min;
   }
   const PopulationSpec& p = study.population;
   nlohmann::ordered_json population = {
@@ -102,6 +104,8 @@ nlohmann::ordered_json study_to_json(const Study& study) {
   if (study.task.schedule)
     out["task"]["schedule"] = {{"work_s", study.task.schedule->work_s},
                                {"rest_s", study.task.schedule->rest_s}};
+  // Absent: the paper's fixed pelvis.
+  if (study.task.support == models::BodySupport::standing) out["task"]["support"] = "standing";
   if (study.validation) {
     const ValidationSpec& v = *study.validation;
     out["validation"] = {{"joint", v.joint},

@@ -7,6 +7,7 @@
 
 #include <ergopop/version.hpp>
 
+#include "models/anthropometric_population.hpp"
 #include "models/joint_table.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/pipeline/task_load_history.hpp"
@@ -25,8 +26,11 @@ std::string anthropometry(const AnthropometryLaw& law) {
   return fmt::format(
       "stature N({:.3f}, {:.3f}) m, mass lognormal (median {:.1f} kg, log SD {:.3f}), correlation of stature "
       "and "
-      "log mass {:g}{}",
+      "log mass {:g}{}{}",
       law.stature_mean_m, law.stature_sd_m, std::exp(law.mass_log_mean), law.mass_log_sd, law.correlation,
+      law.correlation == models::kAssumedStatureMassCorrelation
+          ? " (an assumption: no published coefficient confirmed, docs/sources.md)"
+          : " (set by the study)",
       law.set.empty() ? "" : fmt::format(" (fitted to the set `{}`)", law.set));
 }
 
@@ -64,6 +68,8 @@ Table study_table(const Study& s, const std::string& strength_provenance, const 
                     loads.empty() ? "" : "; ", l.point, l.force_world_n.x(), l.force_world_n.y(),
                     l.force_world_n.z(), l.moment_world_nm.x(), l.moment_world_nm.y(), l.moment_world_nm.z());
   add(t, "loads (world axes: X forward, Y left, Z up)", loads.empty() ? "none" : loads);
+  if (s.task.support == models::BodySupport::standing)
+    add(t, "support", "standing: the feet carry the body and the loads (ground reactions)");
   add(t, "women in the population", fmt::format("{:g} %", 100.0 * s.population.female_fraction));
   add(t, "men's stature and mass", anthropometry(s.population.male));
   if (s.population.female_fraction > 0.0)
@@ -110,7 +116,10 @@ Table joint_models_table(const Study& s) {
       law += std::isfinite(m.upper_min) ? fmt::format(" truncated to [{:g}, {:g}]", m.lower_min, m.upper_min)
                                         : fmt::format(" truncated to m > {:g}", m.lower_min);
     t.add_row({Cell::text(j.label), Cell::text(j.joint_name), Cell::text(j.muscle_group),
-               Cell::text(strength), Cell::text(law), Cell::text(j.fatigue_model)});
+               Cell::text(strength), Cell::text(law),
+               Cell::text(j.recovery_rate_per_min
+                              ? fmt::format("{} (R = {:g} min⁻¹)", j.fatigue_model, *j.recovery_rate_per_min)
+                              : j.fatigue_model)});
   }
   return t;
 }
@@ -130,9 +139,14 @@ std::vector<std::string> run_assumptions(const Study& s) {
       "independently "
       "(`models/fatigue_resistance.hpp`).");
   out.emplace_back(
-      "Table 1 of the paper is incomplete; how its gaps were completed is stated in "
-      "`models/joint_table.cpp`. "
-      "Gravity 9.81 m/s² along −Z; the pelvis is fixed.");
+      std::string("Table 1 of the paper is incomplete; how its gaps were completed is stated in "
+                  "`models/joint_table.cpp`. ") +
+      (s.task.support == models::BodySupport::standing
+           ? "Gravity 9.81 m/s² along −Z; the body stands: the feet carry its weight and the loads, split "
+             "between the feet by the lever rule sideways and halved otherwise "
+             "(`models/ground_reaction.hpp`); "
+             "whether the centre of pressure stays under the feet is not checked."
+           : "Gravity 9.81 m/s² along −Z; the pelvis is fixed."));
   if (!s.population.male.fixed() || (s.population.female_fraction > 0.0 && !s.population.female.fixed()))
     out.emplace_back(fmt::format(
         "Stature and log mass are correlated at {:g} (men): an assumption, no printed coefficient could be "
@@ -149,12 +163,25 @@ std::vector<std::string> run_assumptions(const Study& s) {
                     "evaluated up to {:g} s "
                     "(∞ beyond); the MET moments cover the workers exhausted within that horizon.",
                     endurance_horizon_s(s.task)));
-  bool recovery = false;
-  for (const OutcomeJointSpec& j : s.joints) recovery = recovery || j.fatigue_model == "ma_recovery";
-  if (recovery)
+  bool recovery_default = false;
+  std::string recovery_set;
+  for (const OutcomeJointSpec& j : s.joints) {
+    if (j.fatigue_model != "ma_recovery") continue;
+    if (!j.recovery_rate_per_min)
+      recovery_default = true;
+    else
+      recovery_set +=
+          fmt::format("{}{} {:g} min⁻¹", recovery_set.empty() ? "" : ", ", j.label, *j.recovery_rate_per_min);
+  }
+  if (recovery_default)
     out.emplace_back(
         "Ma et al.'s recovery rate R = 2.4 min⁻¹ is read in a quotation of Ma et al. 2010, not in the paper "
         "(`models/ma_recovery_model.hpp`).");
+  if (!recovery_set.empty())
+    out.emplace_back(
+        fmt::format("The Ma recovery rate R is set by the study ({}) instead of the default "
+                    "2.4 min⁻¹ (read in a quotation of Ma et al. 2010).",
+                    recovery_set));
   return out;
 }
 

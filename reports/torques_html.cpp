@@ -118,13 +118,16 @@ std::string render_torques_html(const TorqueSeries& series) {
   HtmlPage page(title);
   page.heading(1, title);
   const std::size_t frames = series.clip.frame_count();
-  page.paragraph(
-      fmt::format("{} frames from {:.3f} s to {:.3f} s; a body of stature {:g} m and mass {:g} kg; rates and "
-                  "accelerations "
-                  "by Savitzky–Golay, a window of {} frames of order {}. ergopop {} (source commit `{}`).",
-                  frames, series.clip.time_s.front(), series.clip.time_s.back(),
-                  series.body.anthropometry().stature_m, series.body.anthropometry().mass_kg,
-                  series.smoother.window_frames, series.smoother.order, kVersion, kSourceCommit));
+  const char* support =
+      series.support == models::BodySupport::standing
+          ? "standing (the feet carry the body and the loads, models/ground_reaction.hpp)"
+          : "the pelvis held in place (the legs hang: their torques are not a standing person's)";
+  page.paragraph(fmt::format(
+      "{} frames from {:.3f} s to {:.3f} s; a body of stature {:g} m and mass {:g} kg, {}; rates and "
+      "accelerations by Savitzky–Golay, a window of {} frames of order {}. ergopop {} (source commit `{}`).",
+      frames, series.clip.time_s.front(), series.clip.time_s.back(), series.body.anthropometry().stature_m,
+      series.body.anthropometry().mass_kg, support, series.smoother.window_frames, series.smoother.order,
+      kVersion, kSourceCommit));
   std::vector<std::string> held;
   for (int j = 0; j < models::kJointCount; ++j)
     if (!series.clip.recorded[static_cast<std::size_t>(j)]) held.emplace_back(models::joint_name(j));

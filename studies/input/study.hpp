@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "models/body_support.hpp"
 #include "studies/input/posture_file.hpp"
 
 namespace ergopop::studies {
@@ -47,6 +48,9 @@ struct OutcomeJointSpec {
   FatigueResistanceLaw resistance;
   // A name of models::kFatigueModelNames; "ma" (the paper's model) unless the study says otherwise.
   std::string fatigue_model = "ma";
+  // "ma_recovery"'s recovery rate R (min⁻¹) when the study sets it; absent: models::kMaRecoveryRatePerMin
+  // (2.4, read in a quotation of Ma et al. 2010: an assumption, docs/sources.md).
+  std::optional<double> recovery_rate_per_min;
   // "file:line:col" of the joint's entry in the study, so that errors raised after parsing name the place.
   std::string source_location;
 };
@@ -103,6 +107,8 @@ struct WorkRestSchedule {
 
 struct TaskSpec {
   TaskState state;
+  // What carries the body (models/body_support.hpp): the fixed pelvis (the paper's) or the feet.
+  models::BodySupport support = models::BodySupport::pelvis;
   double duration_s = 0.0;
   double reporting_interval_s = 0.0;
   std::optional<WorkRestSchedule> schedule;

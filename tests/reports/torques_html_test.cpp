@@ -51,6 +51,7 @@ TEST(TorquesHtml, DrawsTheLoadedJointsAndTabulatesEveryPeak) {
   EXPECT_NE(html.find("no (held at 0)"), std::string::npos);
   EXPECT_NE(html.find("neck_flexion"), std::string::npos) << "in the table";
   EXPECT_NE(html.find("Joints the file does not drive, held at 0: pelvis_rotation"), std::string::npos);
+  EXPECT_NE(html.find("the pelvis held in place"), std::string::npos) << "the default support, said";
 }
 
 TEST(TorquesHtml, AnArmOverheadFitsItsView) {
