@@ -30,7 +30,7 @@ file(READ ${PROJECT_SOURCE_DIR}/data/bvh_mapping.txt ERGOPOP_BVH_MAPPING)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/bvh_mapping.txt)
 configure_file(cmake/default_bvh_mapping.cpp.in ${PROJECT_BINARY_DIR}/generated/default_bvh_mapping.cpp @ONLY)
 target_sources(ergopop_motion PRIVATE ${PROJECT_BINARY_DIR}/generated/default_bvh_mapping.cpp)
-ergopop_add_layer(studies_input studies/input ergopop::models ergopop::distributions PRIVATE yaml-cpp)
+ergopop_add_layer(studies_input studies/input ergopop::motion ergopop::models ergopop::distributions PRIVATE yaml-cpp)
 ergopop_add_layer(studies_pipeline studies/pipeline ergopop::studies_input ergopop::engine ergopop::models
                   ergopop::distributions)
 ergopop_add_layer(studies_runs studies/runs ergopop::studies_pipeline ergopop::engine)

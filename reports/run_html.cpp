@@ -104,6 +104,10 @@ std::string render_run_html(const RunResult& r) {
   HtmlPage page(fmt::format("ergopop {}: {}", kVersion, s.name));
   page.heading(1, fmt::format("ergopop {}: {}", kVersion, s.name));
   if (!s.description.empty()) page.paragraph(s.description);
+  if (r.shift) {  // a task of phases: its own tables (reports/shift_tables.hpp)
+    page.raw(html_sections(run_document(r)));
+    return page.finish();
+  }
   // What a reader looks at first: who is at risk, the posture, the figures; then where it all comes from.
   page.raw(html_table(summary_table(r)));
   page.raw(html_table(at_risk_table(r.population, s.task.duration_s)));

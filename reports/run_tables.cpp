@@ -9,6 +9,7 @@
 #include "models/human_status.hpp"
 #include "reports/percentile_names.hpp"
 #include "reports/program_version.hpp"
+#include "reports/shift_tables.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/pipeline/task_load_history.hpp"
 
@@ -249,6 +250,7 @@ std::string fatigue_line(const Study& s) {
 }  // namespace
 
 TableDocument run_document(const RunResult& result) {
+  if (result.shift) return shift_document(result);
   const Study& s = result.study;
   TableDocument doc{fmt::format("{}: {}", program_version_line(), s.name), {}, {}};
   if (!s.description.empty()) doc.notes.push_back(s.description);

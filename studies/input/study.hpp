@@ -4,10 +4,13 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "motion/motion_clip.hpp"
+#include "motion/savitzky_golay.hpp"
 #include "studies/input/posture_file.hpp"
 
 namespace ergopop::studies {
@@ -101,11 +104,47 @@ struct WorkRestSchedule {
   double rest_s = 0.0;
 };
 
+// A recorded motion read once when the study is parsed: the clip, its Savitzky–Golay rates and
+// accelerations, and the file it came from (shared by every copy of the study).
+struct MotionPhase {
+  std::string file;  // as resolved against the study file's folder
+  motion::SavitzkyGolay smoother;
+  motion::MotionClip clip;
+  motion::JointRates rates;
+};
+
+// One phase of a task over time (task.phases): a posture held for duration_s, a recorded motion (its
+// duration is the clip's length, last frame time minus first), or a rest without load.
+struct TaskPhase {
+  enum class Kind { hold, motion, rest };
+  Kind kind = Kind::hold;
+  double duration_s = 0.0;
+  TaskState state;                            // hold
+  std::shared_ptr<const MotionPhase> motion;  // motion
+  std::string source_location;                // "file:line:col" of the phase's entry
+};
+
+// What task.work_rest_target asks: the smallest rest appended to every cycle such that at least
+// population_share of the workers keep at least strength_fraction of their strength at the shift's end.
+struct WorkRestTarget {
+  double population_share = 0.0;
+  double strength_fraction = 0.0;
+  std::string source_location;
+};
+
 struct TaskSpec {
   TaskState state;
-  double duration_s = 0.0;
+  double duration_s = 0.0;  // for phases: the whole task (cycles × cycle, or the shift), derived
   double reporting_interval_s = 0.0;
   std::optional<WorkRestSchedule> schedule;
+  // A task over time (empty: the held posture above). The phases run `cycles` times, the last of them
+  // cut at duration_s when the task is a shift (cycle.shift_s).
+  std::vector<TaskPhase> phases;
+  double cycle_s = 0.0;  // the phases' total duration
+  std::uint64_t cycle_repeat = 1;
+  bool shift = false;  // duration_s came from cycle.shift_s
+  std::optional<WorkRestTarget> work_rest_target;
+  [[nodiscard]] bool has_phases() const { return !phases.empty(); }
 };
 
 // The paper's percentile tables: strength columns S + kσ, fatigue-resistance rows m̄ + jσ_m.

@@ -15,6 +15,7 @@
 #include "models/fatigue_resistance.hpp"
 #include "models/joint_strength.hpp"
 #include "models/joint_table.hpp"
+#include "motion/motion_file.hpp"
 #include "studies/input/anthropometry_ranges.hpp"
 #include "studies/input/builtin_studies.hpp"
 #include "studies/input/input_error.hpp"
@@ -353,10 +354,8 @@ ValidationSpec parse_validation(const YamlInput& in, const YAML::Node& node,
   return v;
 }
 
-TaskSpec parse_task(const YamlInput& in, const YAML::Node& node) {
-  in.require_map(node, "task", {"duration_s", "reporting_interval_s", "state", "schedule"});
-  TaskSpec t;
-  t.duration_s = in.number_in(in.required(node, "duration_s"), "duration_s", 1e-3, kMaxDurationS);
+// The reporting interval over a task of t.duration_s, with the cap on the number of reporting times.
+void parse_reporting_interval(const YamlInput& in, const YAML::Node& node, TaskSpec& t) {
   const YAML::Node interval = in.required(node, "reporting_interval_s");
   t.reporting_interval_s = in.number_in(interval, "reporting_interval_s", 1e-3, t.duration_s);
   if (t.duration_s / t.reporting_interval_s > kMaxReportingTimes)
@@ -364,16 +363,155 @@ TaskSpec parse_task(const YamlInput& in, const YAML::Node& node) {
                           std::to_string(static_cast<long long>(t.duration_s / t.reporting_interval_s)) +
                           " reporting times over duration_s; expected at most " +
                           std::to_string(kMaxReportingTimes) + " (every reported time is stored per worker)");
-  const YAML::Node state = in.required(node, "state");
-  t.state = parse_task_state(state, in.file_name());
-  // The run evaluates a held posture (the static torque basis, studies/pipeline/static_task_model.hpp):
-  // rates and accelerations would be silently ignored.
+}
+
+// A held state with the posture file's keys; rates and accelerations would be silently ignored (the held
+// posture's torques are static).
+TaskState parse_held_state(const YamlInput& in, const YAML::Node& state, const std::string& what,
+                           const std::string& why) {
+  TaskState held = parse_task_state(state, in.file_name());
   if (state.IsMap()) {
-    refuse_without_effect(in, state["velocity_deg_s"], "task.state.velocity_deg_s",
-                          "a study's task is a held posture and its torques are static");
-    refuse_without_effect(in, state["acceleration_deg_s2"], "task.state.acceleration_deg_s2",
-                          "a study's task is a held posture and its torques are static");
+    refuse_without_effect(in, state["velocity_deg_s"], what + ".velocity_deg_s", why);
+    refuse_without_effect(in, state["acceleration_deg_s2"], what + ".acceleration_deg_s2", why);
   }
+  return held;
+}
+
+// A path written in the study file, relative to the study file's folder (a built-in study: the current
+// folder).
+std::string relative_to_study(const YamlInput& in, const std::string& path) {
+  const std::filesystem::path written(path);
+  if (written.is_absolute() || in.file_name().rfind("built-in:", 0) == 0) return path;
+  return (std::filesystem::path(in.file_name()).parent_path() / written).string();
+}
+
+std::shared_ptr<const MotionPhase> parse_motion_phase(const YamlInput& in, const YAML::Node& node) {
+  in.require_map(node, "motion", {"file", "sg_window", "sg_order", "bvh_unit", "bvh_up", "bvh_mapping"});
+  auto phase = std::make_shared<MotionPhase>();
+  const YAML::Node file = in.required(node, "file");
+  phase->file = relative_to_study(in, in.text(file, "motion.file"));
+  if (!std::filesystem::is_regular_file(phase->file))
+    in.fail(file, "motion file '" + phase->file + "' does not exist (paths are relative to the study file)");
+  if (node["sg_window"])
+    phase->smoother.window_frames = static_cast<int>(in.count(node["sg_window"], "sg_window", 3, 1001));
+  if (node["sg_order"])
+    phase->smoother.order = static_cast<int>(in.count(node["sg_order"], "sg_order", 2, 6));
+  motion::BvhOptions bvh;
+  try {
+    if (node["bvh_unit"]) bvh.unit_m = motion::parse_bvh_unit_m(in.text(node["bvh_unit"], "bvh_unit"));
+    if (node["bvh_up"]) bvh.up = motion::parse_bvh_up(in.text(node["bvh_up"], "bvh_up"));
+  } catch (const std::invalid_argument& e) {
+    in.fail(node, e.what());
+  }
+  if (node["bvh_mapping"])
+    bvh.mapping_file = relative_to_study(in, in.text(node["bvh_mapping"], "bvh_mapping"));
+  // The motion readers name the motion file and its line; the smoother's limits name the study's entry.
+  try {
+    phase->clip = motion::load_motion_file(phase->file, bvh);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  try {
+    phase->rates = motion::joint_rates(phase->clip, phase->smoother);
+  } catch (const std::invalid_argument& e) {
+    in.fail(node, "motion '" + phase->file + "': " + e.what());
+  }
+  if (phase->clip.frame_count() < 2)
+    in.fail(file, "motion file '" + phase->file + "' has one frame; a motion phase needs at least two");
+  return phase;
+}
+
+TaskPhase parse_phase(const YamlInput& in, const YAML::Node& entry) {
+  if (!entry.IsMap() || entry.size() != 1)
+    in.fail(entry, "task.phases: expected each phase to be a map of one key: hold, motion or rest");
+  const std::string kind = entry.begin()->first.as<std::string>();
+  const YAML::Node body = entry.begin()->second;
+  TaskPhase phase;
+  phase.source_location = in.location_of(entry);
+  if (kind == "hold") {
+    in.require_map(body, "hold", {"duration_s", "state"});
+    phase.kind = TaskPhase::Kind::hold;
+    phase.duration_s = in.number_in(in.required(body, "duration_s"), "duration_s", 1e-3, kMaxDurationS);
+    phase.state = parse_held_state(in, in.required(body, "state"), "hold.state",
+                                   "a held posture's torques are static (a moving state is a motion phase)");
+  } else if (kind == "motion") {
+    phase.kind = TaskPhase::Kind::motion;
+    phase.motion = parse_motion_phase(in, body);
+    phase.duration_s = phase.motion->clip.time_s.back() - phase.motion->clip.time_s.front();
+  } else if (kind == "rest") {
+    in.require_map(body, "rest", {"duration_s"});
+    phase.kind = TaskPhase::Kind::rest;
+    phase.duration_s = in.number_in(in.required(body, "duration_s"), "duration_s", 1e-3, kMaxDurationS);
+  } else {
+    in.fail(entry, "task.phases: unknown phase '" + kind + "'; expected hold, motion or rest");
+  }
+  return phase;
+}
+
+// task.phases, task.cycle and task.work_rest_target (studies/SCHEMA.md, "Tasks over time").
+void parse_phases(const YamlInput& in, const YAML::Node& node, TaskSpec& t) {
+  const YAML::Node phases = node["phases"];
+  if (node["duration_s"])
+    in.fail(node["duration_s"], "task.duration_s is derived from task.phases and task.cycle; remove it");
+  if (node["state"])
+    in.fail(node["state"], "task.state and task.phases are exclusive: a held posture is a hold phase");
+  if (node["schedule"])
+    in.fail(node["schedule"], "task.schedule and task.phases are exclusive: write the rest as a rest phase");
+  if (!phases.IsSequence() || phases.size() == 0)
+    in.fail(phases, "task.phases: expected a non-empty list of phases (hold, motion, rest)");
+  for (const YAML::Node& entry : phases) {
+    t.phases.push_back(parse_phase(in, entry));
+    t.cycle_s += t.phases.back().duration_s;
+  }
+  if (t.cycle_s > kMaxDurationS)
+    in.fail(phases, "task.phases last " + compact(t.cycle_s) + " s; expected at most a week");
+  t.duration_s = t.cycle_s;
+  if (const YAML::Node cycle = node["cycle"]) {
+    in.require_map(cycle, "task.cycle", {"repeat", "shift_s"});
+    if (static_cast<bool>(cycle["repeat"]) == static_cast<bool>(cycle["shift_s"]))
+      in.fail(cycle, "task.cycle: expected exactly one of repeat (a number of cycles) or shift_s");
+    if (cycle["repeat"]) {
+      t.cycle_repeat = in.count(cycle["repeat"], "cycle.repeat", 1, 100'000'000);
+      t.duration_s = t.cycle_s * static_cast<double>(t.cycle_repeat);
+      if (t.duration_s > kMaxDurationS)
+        in.fail(cycle["repeat"], "task.cycle.repeat: " + compact(t.duration_s) +
+                                     " s of task; expected at most a week (604800 s)");
+    } else {
+      t.shift = true;
+      t.duration_s = in.number_in(cycle["shift_s"], "cycle.shift_s", 1e-3, kMaxDurationS);
+      t.cycle_repeat = static_cast<std::uint64_t>(std::ceil(t.duration_s / t.cycle_s - 1e-9));
+    }
+  }
+  if (const YAML::Node target = node["work_rest_target"]) {
+    in.require_map(target, "task.work_rest_target", {"population_share", "strength_fraction"});
+    WorkRestTarget w;
+    w.population_share = in.number_in(in.required(target, "population_share"), "population_share", 1e-6, 1.0);
+    w.strength_fraction =
+        in.number_in(in.required(target, "strength_fraction"), "strength_fraction", 0.0, 1.0);
+    w.source_location = in.location_of(target);
+    t.work_rest_target = w;
+  }
+}
+
+TaskSpec parse_task(const YamlInput& in, const YAML::Node& node) {
+  in.require_map(
+      node, "task",
+      {"duration_s", "reporting_interval_s", "state", "schedule", "phases", "cycle", "work_rest_target"});
+  TaskSpec t;
+  if (node["phases"]) {
+    parse_phases(in, node, t);
+    parse_reporting_interval(in, node, t);
+    return t;
+  }
+  for (const char* key : {"cycle", "work_rest_target"})
+    if (node[key])
+      in.fail(node[key],
+              std::string("task.") + key + " applies to a task of phases (task.phases); remove it");
+  t.duration_s = in.number_in(in.required(node, "duration_s"), "duration_s", 1e-3, kMaxDurationS);
+  parse_reporting_interval(in, node, t);
+  // The run evaluates a held posture (the static torque basis, studies/pipeline/static_task_model.hpp).
+  t.state = parse_held_state(in, in.required(node, "state"), "task.state",
+                             "a study's task is a held posture and its torques are static");
   if (const YAML::Node schedule = node["schedule"]) {
     in.require_map(schedule, "task.schedule", {"work_s", "rest_s"});
     WorkRestSchedule w;

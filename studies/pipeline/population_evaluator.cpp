@@ -22,6 +22,7 @@ std::size_t PopulationEvaluator::history_size() const noexcept {
 }
 
 std::size_t PopulationEvaluator::time_count() const noexcept {
+  if (phases_ != nullptr) return phases_->time_count();
   return histories_.empty() ? 0 : histories_.front().time_count();
 }
 

@@ -14,7 +14,13 @@
 //       (∞ when not exhausted within its horizon) and the capacity at each reporting time. Endurance
 //       moments cover the workers exhausted within the horizon.
 //
-// A new kind of task (a recorded motion, a shift of phases) is a new evaluator here, never a new run.
+//   phases (OutcomeForm::phases) — a task of phases (holds, motions, rests, repeated over a shift): one
+//   worker
+//       at a time through studies/pipeline/phase_fatigue.hpp, which gives the endurance, the cycle of
+//       exhaustion and the capacity at each reporting time (kExhaustedCapacity once exhausted); the run
+//       (studies/runs/shift_run.hpp) streams them into a ShiftSummary.
+//
+// A new kind of task is a new evaluator here, never a new run.
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -22,13 +28,14 @@
 #include <vector>
 
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
+#include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/static_task_model.hpp"
 #include "studies/pipeline/worker_outcome.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
 
 namespace ergopop::studies {
 
-enum class OutcomeForm { decay_rate, sampled_capacity };
+enum class OutcomeForm { decay_rate, sampled_capacity, phases };
 
 class PopulationEvaluator {
  public:
@@ -38,6 +45,9 @@ class PopulationEvaluator {
   // The load histories of `histories`, one per joint of `model`, in its order (both must outlive the
   // evaluator). Throws std::invalid_argument when the counts differ.
   PopulationEvaluator(const StaticTaskModel& model, std::span<const JointFatigueEvaluator> histories);
+  // A task of phases (`phases` must outlive the evaluator).
+  explicit PopulationEvaluator(const PhaseFatigueEvaluator& phases)
+      : model_(&phases.model().strengths()), form_(OutcomeForm::phases), phases_(&phases) {}
 
   [[nodiscard]] OutcomeForm form() const noexcept { return form_; }
   [[nodiscard]] const StaticTaskModel& model() const noexcept { return *model_; }
@@ -45,6 +55,15 @@ class PopulationEvaluator {
   // Scratch sizes of studies/pipeline/population_workspace.hpp (0 for the closed form).
   [[nodiscard]] std::size_t history_size() const noexcept;
   [[nodiscard]] std::size_t time_count() const noexcept;
+  // Phases: the evaluator (nullptr for the other forms).
+  [[nodiscard]] const PhaseFatigueEvaluator* phases() const noexcept { return phases_; }
+
+  // Phases: joint j of `worker` over the whole task (see phase_fatigue.hpp). Allocation-free.
+  [[nodiscard]] ShiftOutcome evaluate_shift(std::size_t j, const WorkerDraws& worker,
+                                            std::span<CycleProbe> probes,
+                                            std::span<double> capacity_out) const noexcept {
+    return phases_->evaluate(j, worker, probes, capacity_out);
+  }
 
   // Closed form: joint j's endurance and decay rate for the eight workers of `batch`. Allocation-free.
   void evaluate_batch(std::size_t j, const WorkerBatch& batch, JointOutcomeLanes& out) const noexcept {
@@ -67,6 +86,7 @@ class PopulationEvaluator {
   const StaticTaskModel* model_;
   OutcomeForm form_;
   std::span<const JointFatigueEvaluator> histories_;
+  const PhaseFatigueEvaluator* phases_ = nullptr;
 };
 
 }  // namespace ergopop::studies

@@ -75,7 +75,7 @@ void StaticTaskModel::add_provenance(std::string_view provenance) {
   strength_provenance_ += provenance;
 }
 
-StaticTaskModel::StaticTaskModel(const Study& study) {
+StaticTaskModel::StaticTaskModel(const Study& study, std::span<const double> calibration_torque_nm) {
   if (study.joints.size() > kMaxReportedJoints)
     throw InputError(study.source + ": a study reports at most " + std::to_string(kMaxReportedJoints) +
                      " joints, got " + std::to_string(study.joints.size()));
@@ -106,7 +106,10 @@ StaticTaskModel::StaticTaskModel(const Study& study) {
     joint.torque_per_m_kg = a(joint.joint);
     joint.torque_per_m = b(joint.joint);
     joint.torque_constant_nm = c(joint.joint);
-    joint.reference_torque_nm = joint.torque_nm(population.reference_stature_m, population.reference_mass_kg);
+    joint.reference_torque_nm =
+        calibration_torque_nm.empty()
+            ? joint.torque_nm(population.reference_stature_m, population.reference_mass_kg)
+            : calibration_torque_nm[joints_.size()];
 
     if (spec.strength.model != "calibrated") {
       set_published_strength(study, spec, action, joint);

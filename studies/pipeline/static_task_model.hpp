@@ -6,6 +6,7 @@
 // "The per-worker loop allocates nothing").
 #include <array>
 #include <cstddef>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,7 +55,9 @@ class StaticTaskModel {
  public:
   // Throws std::invalid_argument on unknown joint names or strength actions, on more than
   // kMaxReportedJoints joints, or on a calibrated joint whose reference torque is zero.
-  explicit StaticTaskModel(const Study& study);
+  // `calibration_torque_nm` (one per joint, or empty): the reference body's torque a calibrated strength is
+  // anchored to instead of the held posture's (a task of phases: its cycle's peak, phase_task_model.hpp).
+  explicit StaticTaskModel(const Study& study, std::span<const double> calibration_torque_nm = {});
 
   [[nodiscard]] const std::vector<ReportedJoint>& joints() const { return joints_; }
   // The study's distinct muscle groups, in order of first appearance, and their laws.

@@ -1,6 +1,7 @@
 #pragma once
 // The outcome of `ergopop run`: the resolved study, the paper's percentile grid and the Monte
 // Carlo population (rendered by reports/run_report.hpp).
+#include <optional>
 #include <string>
 
 #include <vector>
@@ -9,6 +10,7 @@
 #include "studies/runs/percent_capable.hpp"
 #include "studies/runs/percentile_grid.hpp"
 #include "studies/runs/population_summary.hpp"
+#include "studies/runs/shift_summary.hpp"
 #include "studies/runs/strength_percentile_curve.hpp"
 
 namespace ergopop::studies {
@@ -22,6 +24,9 @@ struct RunResult {
   std::vector<CapableJoint> capable;
   // For the report's figures only (the text outputs do not show it): MET against strength percentile.
   StrengthPercentileCurve met_by_strength;
+  // A task of phases (task.phases): the shift's outcomes, and then grid, population and the curve are empty
+  // (they describe a held posture).
+  std::optional<ShiftSummary> shift;
 };
 
 }  // namespace ergopop::studies

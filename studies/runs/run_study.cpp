@@ -1,14 +1,28 @@
 #include "studies/runs/run_study.hpp"
 
+#include "studies/input/reporting_times.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
+#include "studies/pipeline/phase_fatigue.hpp"
+#include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/population_evaluator.hpp"
 #include "studies/pipeline/static_task_model.hpp"
 #include "studies/runs/percent_capable.hpp"
 #include "studies/runs/population_run.hpp"
+#include "studies/runs/shift_run.hpp"
 
 namespace ergopop::studies {
 
 RunResult run_study(const Study& study, const engine::RunOptions& options, bool figure_histograms) {
+  if (study.task.has_phases()) {
+    RunResult result;
+    result.study = study;
+    const PhaseTaskModel model(study);
+    const std::vector<double> times = reporting_times(study.task);
+    const PhaseFatigueEvaluator phases(study, model, times);
+    result.strength_provenance = model.strengths().strength_provenance();
+    result.shift = run_shift_population(study, PopulationEvaluator(phases), study.workers, options);
+    return result;
+  }
   const StaticTaskModel model(study);
   RunResult result;
   result.study = study;

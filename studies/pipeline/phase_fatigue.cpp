@@ -1,0 +1,223 @@
+#include "studies/pipeline/phase_fatigue.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "models/joint_strength.hpp"
+#include "models/ma_recovery_model.hpp"
+
+namespace ergopop::studies {
+
+namespace {
+
+constexpr double kSecondsPerMinute = 60.0;
+// Relative slack on times, so that a reporting time that is a whole number of cycles up to rounding falls at
+// the start of that cycle.
+constexpr double kTimeTolerance = 1e-9;
+// exp(x) for 0 ≤ x ≤ 2⁻⁶ by its Taylor polynomial of degree 7: the remainder x⁸/8! < 9e-20 is below the
+// rounding of the result. A motion frame's f·Δt/(60 m) is of order 1e-4.
+constexpr double kSmallExponent = 0.015625;
+
+inline double exp_small(double x) noexcept {
+  if (!(x <= kSmallExponent)) return std::exp(x);
+  return 1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0 +
+                                          x * (1.0 / 24.0 +
+                                               x * (1.0 / 120.0 + x * (1.0 / 720.0 + x * (1.0 / 5040.0)))))));
+}
+
+inline double torque_nm(const TorqueCoefficients& k, const TorqueCoefficients& body) noexcept {
+  return k[0] * body[0] + k[1] * body[1] + k[2] * body[2] + k[3] * body[3] + k[4] * body[4] + k[5] * body[5];
+}
+
+inline double larger(double current, double candidate) noexcept {
+  return candidate > current ? candidate : current;  // NaN candidates (0·∞) leave current
+}
+
+}  // namespace
+
+PhaseFatigueEvaluator::PhaseFatigueEvaluator(const Study& study, const PhaseTaskModel& model,
+                                             std::span<const double> times_s)
+    : model_(&model),
+      duration_s_(study.task.duration_s),
+      cycle_s_(model.cycle_s()),
+      recovery_rate_per_min_(models::kMaRecoveryRatePerMin),
+      times_s_(times_s.begin(), times_s.end()) {
+  const double cycles = duration_s_ / cycle_s_;
+  full_cycles_ = static_cast<std::uint64_t>(std::floor(cycles + kTimeTolerance));
+  partial_s_ = duration_s_ - static_cast<double>(full_cycles_) * cycle_s_;
+  if (partial_s_ <= duration_s_ * kTimeTolerance) partial_s_ = 0.0;
+  // Each reporting time's cycle and offset; the distinct offsets become probes.
+  std::vector<double> offsets;
+  std::vector<std::uint64_t> cycle_of;
+  for (double t : times_s_) {
+    std::uint64_t q = static_cast<std::uint64_t>(std::floor(t / cycle_s_ + kTimeTolerance));
+    double r = t - static_cast<double>(q) * cycle_s_;
+    if (r < cycle_s_ * kTimeTolerance) r = 0.0;
+    if (q > full_cycles_) q = full_cycles_;
+    offsets.push_back(r);
+    cycle_of.push_back(q);
+  }
+  std::vector<double> sorted = offsets;
+  sorted.push_back(partial_s_);
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  probe_offset_s_ = sorted;
+  const std::vector<double>& start = model.step_start_s();
+  for (double r : probe_offset_s_) {
+    const auto after = std::upper_bound(start.begin(), start.end() - 1, r);
+    probe_step_.push_back(after == start.begin() ? 0 : static_cast<std::size_t>(after - start.begin()) - 1);
+  }
+  const auto probe_of = [this](double r) {
+    return static_cast<std::size_t>(std::lower_bound(probe_offset_s_.begin(), probe_offset_s_.end(), r) -
+                                    probe_offset_s_.begin());
+  };
+  for (std::size_t t = 0; t < offsets.size(); ++t) {
+    time_probe_.push_back(probe_of(offsets[t]));
+    time_cycle_.push_back(cycle_of[t]);
+  }
+  end_probe_ = probe_of(partial_s_);
+}
+
+CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoefficients& body,
+                                             double inv_strength, double inv_m_s, double recovery_per_s,
+                                             std::span<CycleProbe> probes) const noexcept {
+  const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
+  const std::vector<double>& dt = model_->step_duration_s();
+  const std::vector<double>& start = model_->step_start_s();
+  const std::size_t probe_count = probe_offset_s_.size();
+  std::size_t p = 0;
+  double a = 1.0;
+  double b = 0.0;
+  double critical = -std::numeric_limits<double>::infinity();
+  // A rest of `duration` from the current map (recovery toward 1, or nothing under "ma").
+  const auto rest_map = [&](double duration, double& ra, double& rb) {
+    const double g = recovery_per_s > 0.0 ? std::exp(-recovery_per_s * duration) : 1.0;
+    ra = a * g;
+    rb = b * g + (1.0 - g);
+  };
+  for (const CycleSegment& segment : model_->segments()) {
+    std::size_t s = segment.first_step;
+    if (segment.rest) {
+      for (; p < probe_count && probe_step_[p] == s; ++p) {
+        rest_map(probe_offset_s_[p] - start[s], probes[p].map.a, probes[p].map.b);
+        probes[p].critical = critical;
+      }
+      rest_map(dt[s], a, b);
+      continue;
+    }
+    // A run of work steps from map (a0, b0): a_k = a0/ainv, b_k = b0/ainv, run_max = max f·ainv.
+    while (s < segment.end_step) {
+      const double a0 = a;
+      const double b0 = b;
+      double ainv = 1.0;
+      double run_max = -std::numeric_limits<double>::infinity();
+      for (; s < segment.end_step; ++s) {
+        const double f = std::abs(torque_nm(k[s], body)) * inv_strength;
+        if (f == 0.0 && recovery_per_s > 0.0) break;  // no load: the recovery model rests (below)
+        for (; p < probe_count && probe_step_[p] == s; ++p) {
+          const double at = ainv * std::exp(f * (probe_offset_s_[p] - start[s]) * inv_m_s);
+          probes[p].map = {a0 / at, b0 / at};
+          probes[p].critical = larger(critical, (larger(run_max, f * at) - b0) / a0);
+        }
+        ainv *= exp_small(f * dt[s] * inv_m_s);
+        run_max = larger(run_max, f * ainv);
+      }
+      critical = larger(critical, (run_max - b0) / a0);
+      a = a0 / ainv;
+      b = b0 / ainv;
+      if (s < segment.end_step) {  // a step without load under recovery: one rest step
+        for (; p < probe_count && probe_step_[p] == s; ++p) {
+          rest_map(probe_offset_s_[p] - start[s], probes[p].map.a, probes[p].map.b);
+          probes[p].critical = critical;
+        }
+        rest_map(dt[s], a, b);
+        ++s;
+      }
+    }
+  }
+  // Probes at the cycle's end (an offset equal to its length never occurs; kept for safety).
+  for (; p < probe_count; ++p) probes[p] = {{a, b}, critical};
+  return {{a, b}, critical};
+}
+
+double PhaseFatigueEvaluator::exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body,
+                                                  double inv_strength, double inv_m_s, double recovery_per_s,
+                                                  double c, double limit_s) const noexcept {
+  const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
+  const std::vector<double>& dt = model_->step_duration_s();
+  const std::vector<double>& start = model_->step_start_s();
+  for (const CycleSegment& segment : model_->segments()) {
+    for (std::size_t s = segment.first_step; s < segment.end_step; ++s) {
+      if (start[s] >= limit_s) return std::numeric_limits<double>::infinity();
+      const double step_s = std::min(dt[s], limit_s - start[s]);
+      const double f = segment.rest ? 0.0 : std::abs(torque_nm(k[s], body)) * inv_strength;
+      if (f == 0.0) {
+        if (recovery_per_s > 0.0) c = 1.0 - (1.0 - c) * std::exp(-recovery_per_s * step_s);
+        continue;
+      }
+      if (c <= f) return start[s];
+      const double end = c * std::exp(-f * step_s * inv_m_s);
+      if (end <= f) return start[s] + std::min(step_s, std::log(c / f) / (f * inv_m_s));
+      c = end;
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const WorkerDraws& worker,
+                                             std::span<CycleProbe> probes,
+                                             std::span<double> capacity_out) const noexcept {
+  const ReportedJoint& joint = model_->strengths().joints()[j];
+  const double strength_nm = models::strength_at_percentile(
+      joint.worker_strength(worker.sex, worker.age_years, worker.stature_m, worker.mass_kg),
+      worker.strength_z[joint.action_slot]);
+  return evaluate(j, body_factors(worker.stature_m, worker.mass_kg), strength_nm,
+                  worker.resistance_min[joint.group_slot], probes, capacity_out);
+}
+
+ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoefficients& body,
+                                             double strength_nm, double resistance_min,
+                                             std::span<CycleProbe> probes,
+                                             std::span<double> capacity_out) const noexcept {
+  ShiftOutcome out;
+  const std::size_t times = time_cycle_.size();
+  if (!(strength_nm > 0.0)) {
+    // No strength (the normal law's far lower tail): the first load cannot be held (f = ∞, MET 0).
+    out.endurance_s = 0.0;
+    out.exhausted_cycle = 1.0;
+    for (std::size_t t = 0; t < times; ++t) capacity_out[t] = times_s_[t] > 0.0 ? kExhaustedCapacity : 1.0;
+    return out;
+  }
+  const double inv_strength = 1.0 / strength_nm;
+  const double inv_m_s = 1.0 / (kSecondsPerMinute * resistance_min);
+  const double recovery_per_s = model_->recovers(j) ? recovery_rate_per_min_ / kSecondsPerMinute : 0.0;
+  const CycleProbe cycle = cycle_pass(j, body, inv_strength, inv_m_s, recovery_per_s, probes);
+  // The first cycle that starts at or below its critical capacity (the cut last one has its own).
+  std::uint64_t n = models::first_exhausted_cycle(cycle.map, cycle.critical, full_cycles_);
+  const std::uint64_t cycles = full_cycles_ + (partial_s_ > 0.0 ? 1 : 0);
+  if (n == full_cycles_ && partial_s_ > 0.0 &&
+      !(models::cycle_start_capacity(cycle.map, n) <= probes[end_probe_].critical))
+    n = cycles;
+  // The exact pass in that cycle; rounding can put the crossing one cycle later.
+  for (std::uint64_t tries = 0; n < cycles && tries < 2; ++n, ++tries) {
+    const double limit_s = n == full_cycles_ ? partial_s_ : cycle_s_;
+    const double within = exhaustion_in_cycle(j, body, inv_strength, inv_m_s, recovery_per_s,
+                                              models::cycle_start_capacity(cycle.map, n), limit_s);
+    if (std::isfinite(within)) {
+      out.endurance_s = static_cast<double>(n) * cycle_s_ + within;
+      out.exhausted_cycle = static_cast<double>(n + 1);
+      break;
+    }
+  }
+  for (std::size_t t = 0; t < times; ++t) {
+    if (out.endurance_s < times_s_[t]) {
+      capacity_out[t] = kExhaustedCapacity;
+      continue;
+    }
+    const CycleProbe& probe = probes[time_probe_[t]];
+    capacity_out[t] = probe.map(models::cycle_start_capacity(cycle.map, time_cycle_[t]));
+  }
+  return out;
+}
+
+}  // namespace ergopop::studies

@@ -1,0 +1,94 @@
+#pragma once
+// One worker's fatigue at one joint over a whole task of phases (studies/pipeline/phase_task_model.hpp),
+// under "ma" or "ma_recovery", without expanding the shift: the cycle's steps map the capacity affinely
+// (models/cyclic_capacity.hpp), so one pass over the cycle gives
+//   - the cycle's map c ↦ A·c + B,
+//   - its critical capacity: a cycle exhausts the worker iff it starts at c ≤ c_crit, where
+//     c_crit = max over work steps k of (f_k − b_k)/a_k, (a_k, b_k) the map from the cycle's start to the end
+//     of step k (the capacity falls during a work step, so it is lowest at the step's end),
+//   - the map from the cycle's start to every reporting time's offset within the cycle;
+// then the exhausted cycle follows in closed form (models::first_exhausted_cycle), one exact pass inside it
+// finds the time (τ* = 60·m·ln(c₀/f)/f in the exhausting step), and every reported capacity is
+// a(offset)·c_q + b(offset) with c_q the closed-form capacity at its cycle's start.
+//
+// Within a run of work steps the map is a product: a_k = a_run·exp(−ΔI_k / (60 m)), ΔI_k = Σ f·Δt, so
+// c_crit of the run is (max_k f_k·exp(ΔI_k/(60 m)) − b_run)/a_run, and exp(f·Δt/(60 m)) of a motion frame
+// (an argument below 2⁻⁶) is a degree-7 Taylor polynomial, exact to rounding: no transcendental per frame.
+//
+// Exhausted means the first time the capacity HS(t)/HS_max falls to the relative load being held; a worker's
+// capacity after that is not reported (the model stops being valid there): capacity_out holds
+// kExhaustedCapacity for every reporting time past the endurance.
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "models/cyclic_capacity.hpp"
+#include "studies/input/study.hpp"
+#include "studies/pipeline/phase_task_model.hpp"
+#include "studies/pipeline/worker_sampler.hpp"
+
+namespace ergopop::studies {
+
+// The capacity cell of a worker exhausted by that reporting time (below every real capacity, which is > 0).
+inline constexpr double kExhaustedCapacity = -1.0;
+
+// The map from the cycle's start to one reporting offset, and the critical start capacity up to there.
+struct CycleProbe {
+  models::AffineCapacityMap map;
+  double critical = -std::numeric_limits<double>::infinity();
+};
+
+struct ShiftOutcome {
+  double endurance_s = std::numeric_limits<double>::infinity();      // ∞: not exhausted within the task
+  double exhausted_cycle = std::numeric_limits<double>::infinity();  // 1-based cycle of exhaustion, or ∞
+};
+
+class PhaseFatigueEvaluator {
+ public:
+  // `times_s`: the reporting times (studies/input/reporting_times.hpp). `model` must outlive this.
+  PhaseFatigueEvaluator(const Study& study, const PhaseTaskModel& model, std::span<const double> times_s);
+
+  [[nodiscard]] const PhaseTaskModel& model() const { return *model_; }
+  [[nodiscard]] std::size_t probe_count() const { return probe_offset_s_.size(); }
+  [[nodiscard]] std::size_t time_count() const { return time_cycle_.size(); }
+  [[nodiscard]] double duration_s() const { return duration_s_; }
+
+  // Joint j of `worker`: endurance, exhausted cycle, and its capacity at each reporting time (size
+  // time_count(), kExhaustedCapacity once exhausted). `probes`: the caller's scratch, size ≥ probe_count().
+  // Allocation-free.
+  ShiftOutcome evaluate(std::size_t j, const WorkerDraws& worker, std::span<CycleProbe> probes,
+                        std::span<double> capacity_out) const noexcept;
+
+  // The same for a worker of strength `strength_nm`, fatigue resistance `resistance_min` and body factors
+  // `body` (phase_task_model.hpp, body_factors): the route the tests hold against the expanded history.
+  ShiftOutcome evaluate(std::size_t j, const TorqueCoefficients& body, double strength_nm,
+                        double resistance_min, std::span<CycleProbe> probes,
+                        std::span<double> capacity_out) const noexcept;
+
+ private:
+  // One pass over the cycle: its map and critical capacity, and the probes.
+  [[nodiscard]] CycleProbe cycle_pass(std::size_t j, const TorqueCoefficients& body, double inv_strength,
+                                      double inv_m_s, double recovery_per_s,
+                                      std::span<CycleProbe> probes) const noexcept;
+  // The exact time of exhaustion within a cycle that starts at capacity c and lasts `limit_s`, or ∞.
+  [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body, double inv_strength,
+                                           double inv_m_s, double recovery_per_s, double c,
+                                           double limit_s) const noexcept;
+
+  const PhaseTaskModel* model_;
+  double duration_s_ = 0.0;
+  double cycle_s_ = 0.0;
+  std::uint64_t full_cycles_ = 0;  // cycles that run whole
+  double partial_s_ = 0.0;         // the last cycle's length when the shift cuts it, else 0
+  double recovery_rate_per_min_ = 0.0;
+  // Probes sorted by offset: the offset, the step it falls in; probe of each reporting time and its cycle.
+  std::vector<double> probe_offset_s_;
+  std::vector<std::size_t> probe_step_;
+  std::vector<std::size_t> time_probe_;
+  std::vector<std::uint64_t> time_cycle_;
+  std::vector<double> times_s_;
+  std::size_t end_probe_ = 0;  // the probe at the cut cycle's end (partial_s_ > 0)
+};
+
+}  // namespace ergopop::studies

@@ -1,0 +1,111 @@
+#include "studies/pipeline/phase_task_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "models/dynamic_torque_basis.hpp"
+#include "models/joint_table.hpp"
+#include "models/ma_fatigue_model.hpp"
+#include "models/ma_recovery_model.hpp"
+#include "models/static_torque_basis.hpp"
+#include "motion/motion_torques.hpp"
+#include "studies/input/input_error.hpp"
+
+namespace ergopop::studies {
+
+namespace {
+
+// What a task of phases cannot run yet, refused at the joint's entry rather than approximated.
+void check_supported(const Study& study) {
+  for (const OutcomeJointSpec& spec : study.joints) {
+    if (spec.fatigue_model != models::MaFatigueModel::kName &&
+        spec.fatigue_model != models::MaRecoveryModel::kName)
+      throw InputError(spec.source_location + ": joint '" + spec.label + "': fatigue_model '" +
+                       spec.fatigue_model +
+                       "' is not supported for a task of phases yet; use ma or ma_recovery");
+    if (spec.strength.model == "anderson_2007")
+      throw InputError(spec.source_location + ": joint '" + spec.label +
+                       "': strength anderson_2007 depends on the joint's angle and rate, which a task of "
+                       "phases changes frame by frame; not supported for phases yet (use calibrated or "
+                       "harbo_2012)");
+  }
+}
+
+// The anatomical coefficients of joint `joint` from a dynamic basis (sense of q converted per joint).
+TorqueCoefficients coefficients_of(const models::JointVector& a, const models::JointVector& b,
+                                   const models::JointVector& c, const models::JointVector& d1,
+                                   const models::JointVector& d2, const models::JointVector& d3, int joint) {
+  return {a(joint), b(joint), c(joint), d1(joint), d2(joint), d3(joint)};
+}
+
+double torque_of(const TorqueCoefficients& k, const TorqueCoefficients& body) {
+  double tau = 0.0;
+  for (std::size_t i = 0; i < k.size(); ++i) tau += k[i] * body[i];
+  return tau;
+}
+
+}  // namespace
+
+PhaseTaskModel::PhaseTaskModel(const Study& study) {
+  check_supported(study);
+  std::vector<int> joints;
+  for (const OutcomeJointSpec& spec : study.joints) {
+    joints.push_back(models::joint_index(spec.joint_name));
+    recovers_.push_back(spec.fatigue_model == models::MaRecoveryModel::kName);
+  }
+  coefficients_.resize(joints.size());
+  const auto add_step = [&](double duration_s) {
+    start_s_.push_back(cycle_s_);
+    duration_s_.push_back(duration_s);
+    cycle_s_ += duration_s;
+  };
+  for (const TaskPhase& phase : study.task.phases) {
+    CycleSegment segment;
+    segment.first_step = duration_s_.size();
+    segment.rest = phase.kind == TaskPhase::Kind::rest;
+    if (phase.kind == TaskPhase::Kind::rest) {
+      add_step(phase.duration_s);
+      for (auto& per_joint : coefficients_) per_joint.push_back({});
+    } else if (phase.kind == TaskPhase::Kind::hold) {
+      const models::StaticTorqueBasis basis(phase.state.q(), phase.state.loads);
+      const models::JointVector a = models::anatomical_torque(basis.gravity_per_m_kg());
+      const models::JointVector b = models::anatomical_torque(basis.force_per_m());
+      const models::JointVector c = models::anatomical_torque(basis.moment());
+      const models::JointVector zero = models::JointVector::Zero();
+      add_step(phase.duration_s);
+      for (std::size_t j = 0; j < joints.size(); ++j)
+        coefficients_[j].push_back(coefficients_of(a, b, c, zero, zero, zero, joints[j]));
+    } else {
+      const MotionPhase& motion = *phase.motion;
+      const std::vector<models::DynamicTorqueBasis> basis =
+          motion::per_frame_torque_basis(motion.clip, motion.rates);
+      for (std::size_t i = 0; i + 1 < motion.clip.frame_count(); ++i) {
+        const models::DynamicTorqueBasis& frame = basis[i];
+        const models::JointVector a = models::anatomical_torque(frame.held().gravity_per_m_kg());
+        const models::JointVector b = models::anatomical_torque(frame.held().force_per_m());
+        const models::JointVector c = models::anatomical_torque(frame.held().moment());
+        const models::JointVector d1 = models::anatomical_torque(frame.inertial_m_h2());
+        const models::JointVector d2 = models::anatomical_torque(frame.inertial_m2_per_h());
+        const models::JointVector d3 = models::anatomical_torque(frame.inertial_m3_per_h4());
+        add_step(motion.clip.time_s[i + 1] - motion.clip.time_s[i]);
+        for (std::size_t j = 0; j < joints.size(); ++j)
+          coefficients_[j].push_back(coefficients_of(a, b, c, d1, d2, d3, joints[j]));
+      }
+    }
+    segment.end_step = duration_s_.size();
+    segments_.push_back(segment);
+  }
+  start_s_.push_back(cycle_s_);
+  const TorqueCoefficients reference =
+      body_factors(study.population.reference_stature_m, study.population.reference_mass_kg);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    double peak = 0.0;
+    for (const TorqueCoefficients& k : coefficients_[j])
+      peak = std::max(peak, std::abs(torque_of(k, reference)));
+    reference_peak_nm_.push_back(peak);
+  }
+  strengths_ = std::make_unique<StaticTaskModel>(study, reference_peak_nm_);
+}
+
+}  // namespace ergopop::studies

@@ -1,0 +1,78 @@
+#pragma once
+// Everything about a task of phases (studies/input/study.hpp, TaskSpec::phases) that does not depend on the
+// worker, computed once per study: the cycle cut into piecewise-constant steps (a held phase is one step, a
+// motion one step per frame interval [tᵢ, tᵢ₊₁) under frame i's torques, a rest one step without load), and
+// per reported joint and step the six coefficients of the dynamic torque basis
+// (models/dynamic_torque_basis.hpp, anatomical sense): τ = H·M·k₀ + H·k₁ + k₂ + M·H²·k₃ + (M²/H)·k₄ +
+// (M³/H⁴)·k₅. A worker's relative load in step s is then f = |τ_s(H, M)| / S with S the worker's strength
+// (StaticTaskModel's laws: calibrated or posture-independent), so the per-worker loop is a few multiply-adds
+// per step and joint (studies/pipeline/phase_fatigue.hpp).
+//
+// Calibrated strengths: the mean strength is such that the reference body's largest relative load over the
+// cycle equals relative_load_at_mean [choice: the peak of the cycle stands for the paper's held posture; for
+// a cycle of one hold phase it is the paper's calibration].
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "studies/input/study.hpp"
+#include "studies/pipeline/static_task_model.hpp"
+
+namespace ergopop::studies {
+
+using TorqueCoefficients = std::array<double, 6>;
+
+// The six per-worker factors the coefficients multiply: H·M, H, 1, M·H², M²/H, M³/H⁴.
+[[nodiscard]] inline TorqueCoefficients body_factors(double stature_m, double mass_kg) noexcept {
+  const double h2 = stature_m * stature_m;
+  return {stature_m * mass_kg,
+          stature_m,
+          1.0,
+          mass_kg * h2,
+          mass_kg * mass_kg / stature_m,
+          mass_kg * mass_kg * mass_kg / (h2 * h2)};
+}
+
+// A run of consecutive steps of one kind: a work segment (a hold, or a motion's frames) or one rest.
+struct CycleSegment {
+  bool rest = false;
+  std::size_t first_step = 0;
+  std::size_t end_step = 0;
+};
+
+class PhaseTaskModel {
+ public:
+  // Throws InputError (naming the study's place) for what a task of phases does not support: a published
+  // strength that depends on the posture (anderson_2007), a three-compartment fatigue model.
+  explicit PhaseTaskModel(const Study& study);
+
+  [[nodiscard]] const StaticTaskModel& strengths() const { return *strengths_; }
+  [[nodiscard]] std::size_t joint_count() const { return coefficients_.size(); }
+  [[nodiscard]] std::size_t step_count() const { return duration_s_.size(); }
+  [[nodiscard]] const std::vector<CycleSegment>& segments() const { return segments_; }
+  // Per step: its duration and start time within the cycle (s); start_s has step_count() + 1 entries.
+  [[nodiscard]] const std::vector<double>& step_duration_s() const { return duration_s_; }
+  [[nodiscard]] const std::vector<double>& step_start_s() const { return start_s_; }
+  // Joint j's coefficients per step (zero in rest steps).
+  [[nodiscard]] const std::vector<TorqueCoefficients>& coefficients(std::size_t j) const {
+    return coefficients_[j];
+  }
+  // Joint j's fatigue model has recovery in rest ("ma_recovery"); else "ma": rests keep the capacity.
+  [[nodiscard]] bool recovers(std::size_t j) const { return recovers_[j]; }
+  [[nodiscard]] double cycle_s() const { return cycle_s_; }
+  // Joint j's largest |τ| over the cycle at the study's reference body (N·m).
+  [[nodiscard]] double reference_peak_torque_nm(std::size_t j) const { return reference_peak_nm_[j]; }
+
+ private:
+  std::vector<double> duration_s_;
+  std::vector<double> start_s_;
+  std::vector<CycleSegment> segments_;
+  std::vector<std::vector<TorqueCoefficients>> coefficients_;
+  std::vector<bool> recovers_;
+  std::vector<double> reference_peak_nm_;
+  double cycle_s_ = 0.0;
+  std::unique_ptr<StaticTaskModel> strengths_;
+};
+
+}  // namespace ergopop::studies

@@ -1,0 +1,241 @@
+#include "studies/runs/shift_run.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "engine/outcome_buffer.hpp"
+#include "engine/quantile_sketch.hpp"
+#include "engine/reduce_workers.hpp"
+#include "engine/task_arena.hpp"
+#include "engine/type7_quantiles.hpp"
+#include "studies/input/reporting_times.hpp"
+#include "studies/pipeline/phase_fatigue.hpp"
+#include "studies/pipeline/phase_task_model.hpp"
+#include "studies/pipeline/worker_sampler.hpp"
+#include "studies/runs/joint_tally.hpp"
+
+namespace ergopop::studies {
+
+namespace {
+
+// Per joint, beyond the exact limit: the endurance, the cycle of exhaustion and the capacity at each time
+// (kExhaustedCapacity for the exhausted, which sort first).
+struct ShiftSketches {
+  ShiftSketches(std::size_t times, std::uint64_t expected)
+      : endurance(engine::kDefaultSketchCapacity, expected), cycle(engine::kDefaultSketchCapacity, expected) {
+    for (std::size_t t = 0; t < times; ++t) capacity.emplace_back(engine::kDefaultSketchCapacity, expected);
+  }
+  engine::QuantileSketch endurance;
+  engine::QuantileSketch cycle;
+  std::vector<engine::QuantileSketch> capacity;
+  void merge(const ShiftSketches& other) {
+    endurance.merge(other.endurance);
+    cycle.merge(other.cycle);
+    for (std::size_t t = 0; t < capacity.size(); ++t) capacity[t].merge(other.capacity[t]);
+  }
+  void seal() {
+    endurance.seal();
+    cycle.seal();
+    for (engine::QuantileSketch& s : capacity) s.seal();
+  }
+};
+
+struct ShiftTally {
+  std::vector<JointTally> joints;       // met_s: endurance of the exhausted; end_outcome: capacity at end
+  std::vector<ShiftSketches> sketches;  // empty in exact mode
+  void merge(const ShiftTally& other) {
+    for (std::size_t j = 0; j < joints.size(); ++j) joints[j].merge(other.joints[j]);
+    for (std::size_t j = 0; j < sketches.size(); ++j) sketches[j].merge(other.sketches[j]);
+  }
+};
+
+// Exact mode: every worker's outcome at its own index (the capacity at time t of worker i at [t·N + i]).
+struct StoredShift {
+  StoredShift(std::uint64_t workers, std::size_t times)
+      : endurance(workers), cycle(workers), capacity(workers * times) {}
+  engine::OutcomeBuffer endurance;
+  engine::OutcomeBuffer cycle;
+  engine::OutcomeBuffer capacity;
+};
+
+// The exhausted rule (shift_summary.hpp): percentile i is NaN when its type-7 lower rank is among the
+// `exhausted` lowest of n.
+PercentileValues with_exhausted(PercentileValues values, std::uint64_t n, std::uint64_t exhausted) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (engine::type7_point(n, engine::kReportPercentiles[i]).low_rank < exhausted)
+      values[i] = std::numeric_limits<double>::quiet_NaN();
+  return values;
+}
+
+PercentileValues sketch_values(const engine::QuantileSketch& sketch) {
+  PercentileValues out{};
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = sketch.quantile(engine::kReportPercentiles[i]);
+  return out;
+}
+
+class ShiftRun {
+ public:
+  ShiftRun(const Study& study, const PopulationEvaluator& evaluator, std::uint64_t workers,
+           const engine::RunOptions& options)
+      : evaluator_(evaluator),
+        phases_(*evaluator.phases()),
+        sampler_(study, evaluator.model()),
+        options_(options),
+        workers_(workers),
+        seed_(study.seed),
+        times_(reporting_times(study.task)) {
+    const std::uint64_t per_worker = evaluator.joint_count() * (times_.size() + 2);
+    exact_ = workers <= kShiftExactValueLimit / std::max<std::uint64_t>(per_worker, 1);
+    if (exact_)
+      for (std::size_t j = 0; j < evaluator.joint_count(); ++j) stored_.emplace_back(workers, times_.size());
+  }
+
+  ShiftSummary run() {
+    const ShiftTally total = engine::reduce_blocks(
+        workers_, options_, [this] { return make_tally(); },
+        [this](std::uint64_t first, std::uint64_t end, ShiftTally& tally) { accumulate(first, end, tally); });
+    return assemble(total);
+  }
+
+ private:
+  [[nodiscard]] ShiftTally make_tally() const {
+    ShiftTally tally;
+    tally.joints.assign(evaluator_.joint_count(), JointTally(times_.size()));
+    if (!exact_)
+      for (std::size_t j = 0; j < evaluator_.joint_count(); ++j)
+        tally.sketches.emplace_back(times_.size(), options_.block_size);
+    return tally;
+  }
+
+  void accumulate(std::uint64_t first, std::uint64_t end, ShiftTally& tally) {
+    // The block's scratch, allocated before its loop.
+    std::vector<CycleProbe> probes(phases_.probe_count());
+    std::vector<double> capacity(times_.size());
+    WorkerDraws worker;
+    const std::size_t time_count = times_.size();
+    const std::span<const double> times(times_);
+    const double duration_s = phases_.duration_s();
+    const std::uint64_t workers = workers_;
+    for (std::uint64_t i = first; i < end; ++i) {
+      sampler_.draw(i, worker);
+      for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
+        const ShiftOutcome out = evaluator_.evaluate_shift(j, worker, probes, capacity);
+        JointTally& t = tally.joints[j];
+        if (out.endurance_s < duration_s) {
+          t.met_s.add(out.endurance_s);
+          t.add_not_sustaining(out.endurance_s, times);
+        } else {
+          t.end_outcome.add(capacity.back());
+        }
+        if (exact_) {
+          StoredShift& s = stored_[j];
+          s.endurance[i] = out.endurance_s;
+          s.cycle[i] = out.exhausted_cycle;
+          for (std::size_t c = 0; c < time_count; ++c) s.capacity[c * workers + i] = capacity[c];
+        } else {
+          ShiftSketches& s = tally.sketches[j];
+          s.endurance.add(out.endurance_s);
+          s.cycle.add(out.exhausted_cycle);
+          for (std::size_t c = 0; c < time_count; ++c) s.capacity[c].add(capacity[c]);
+        }
+      }
+    }
+    for (ShiftSketches& s : tally.sketches) s.seal();
+  }
+
+  // Exact mode: per joint the endurance, the cycle and each time's capacity, all selected in parallel.
+  [[nodiscard]] std::vector<PercentileValues> select_exact() const {
+    const std::size_t columns = times_.size() + 2;
+    std::vector<PercentileValues> out(columns * evaluator_.joint_count());
+    tbb::task_arena arena = engine::make_task_arena(options_);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) {
+        const StoredShift& s = stored_[k / columns];
+        const std::size_t c = k % columns;
+        std::span<const double> values = c == 0   ? s.endurance.values()
+                                         : c == 1 ? s.cycle.values()
+                                                  : s.capacity.values().subspan((c - 2) * workers_, workers_);
+        out[k] = engine::Type7Selection(values, 0, workers_, false, engine::SelectOrder::value).percentiles();
+      });
+    });
+    return out;
+  }
+
+  [[nodiscard]] ShiftSummary assemble(const ShiftTally& total) const {
+    ShiftSummary summary;
+    summary.workers = workers_;
+    summary.seed = seed_;
+    summary.cycle_s = phases_.model().cycle_s();
+    summary.duration_s = phases_.duration_s();
+    summary.cycles = static_cast<std::uint64_t>(std::ceil(summary.duration_s / summary.cycle_s - 1e-9));
+    summary.time_s = times_;
+    summary.quantile_method =
+        exact_ ? "exact (Hyndman-Fan type 7)" : "streaming sketch (engine/quantile_sketch.hpp)";
+    if (workers_ == 0) return summary;
+    const std::vector<PercentileValues> exact = exact_ ? select_exact() : std::vector<PercentileValues>();
+    const std::size_t columns = times_.size() + 2;
+    for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
+      const JointTally& tally = total.joints[j];
+      ShiftJoint& out = summary.joints.emplace_back();
+      out.label = evaluator_.model().joints()[j].label;
+      out.exhausted = tally.not_sustaining;
+      out.endurance_of_exhausted = moments_summary(tally.met_s);
+      out.capacity_at_end = moments_summary(tally.end_outcome);
+      for (std::uint64_t count : tally.exhausted)
+        out.fraction_exhausted.push_back(static_cast<double>(count) / static_cast<double>(workers_));
+      for (std::size_t t = 0; t < times_.size(); ++t) {
+        const PercentileValues raw =
+            exact_ ? exact[columns * j + 2 + t] : sketch_values(total.sketches[j].capacity[t]);
+        out.capacity.push_back(with_exhausted(raw, workers_, tally.exhausted[t]));
+      }
+      if (exact_) {
+        out.endurance_s = exact[columns * j];
+        out.exhausted_cycle = exact[columns * j + 1];
+      } else {
+        const ShiftSketches& s = total.sketches[j];
+        out.endurance_s = sketch_values(s.endurance);
+        out.exhausted_cycle = sketch_values(s.cycle);
+        summary.quantile_rank_error_bound = std::max(
+            {summary.quantile_rank_error_bound, s.endurance.rank_error_bound(), s.cycle.rank_error_bound()});
+        for (const engine::QuantileSketch& c : s.capacity)
+          summary.quantile_rank_error_bound =
+              std::max(summary.quantile_rank_error_bound, c.rank_error_bound());
+      }
+    }
+    return summary;
+  }
+
+  const PopulationEvaluator& evaluator_;
+  const PhaseFatigueEvaluator& phases_;
+  const WorkerSampler sampler_;
+  const engine::RunOptions options_;
+  const std::uint64_t workers_;
+  const std::uint64_t seed_;
+  const std::vector<double> times_;
+  bool exact_ = true;
+  std::vector<StoredShift> stored_;
+};
+
+}  // namespace
+
+ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator& evaluator,
+                                  std::uint64_t workers, const engine::RunOptions& options) {
+  if (evaluator.form() != OutcomeForm::phases)
+    throw std::invalid_argument("run_shift_population: the evaluator is not of a task of phases");
+  return ShiftRun(study, evaluator, workers, options).run();
+}
+
+ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options) {
+  const PhaseTaskModel model(study);
+  const std::vector<double> times = reporting_times(study.task);
+  const PhaseFatigueEvaluator phases(study, model, times);
+  return run_shift_population(study, PopulationEvaluator(phases), workers, options);
+}
+
+}  // namespace ergopop::studies

@@ -1,0 +1,29 @@
+#pragma once
+// A population over a task of phases (PopulationEvaluator of OutcomeForm::phases): every worker sampled by
+// the one sampler, evaluated over the whole task by studies/pipeline/phase_fatigue.hpp, and aggregated in
+// parallel blocks merged in block order (engine/reduce_workers.hpp), so the same study and seed give the
+// same summary for any thread count. Nothing is stored per frame; per worker at most one value per joint
+// and reporting time (plus two), and only below kShiftExactValueLimit stored values: beyond it every
+// quantile comes from the streaming sketch (engine/quantile_sketch.hpp), so memory does not grow with the
+// number of workers nor with the shift's length.
+#include <cstdint>
+
+#include "engine/run_options.hpp"
+#include "studies/input/study.hpp"
+#include "studies/pipeline/population_evaluator.hpp"
+#include "studies/runs/shift_summary.hpp"
+
+namespace ergopop::studies {
+
+// Stored values (workers × joints × (reporting times + 2)) up to which the quantiles are exact (400 MB).
+inline constexpr std::uint64_t kShiftExactValueLimit = 50'000'000;
+
+// `evaluator` must be of OutcomeForm::phases (std::invalid_argument otherwise).
+ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator& evaluator,
+                                  std::uint64_t workers, const engine::RunOptions& options);
+
+// The whole run of a study with task.phases: the task model, the evaluator, the population, and the
+// work–rest answer when the study asks for one (studies/runs/work_rest_search.hpp).
+ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options);
+
+}  // namespace ergopop::studies

@@ -1,0 +1,57 @@
+#pragma once
+// What a population run over a task of phases reports per joint (studies/runs/shift_run.hpp): over the whole
+// task, the percentile bands of HS(t)/HS_max at each reporting time with the fraction exhausted by then, the
+// time to exhaustion and the cycle of exhaustion per percentile, and the capacity at the end.
+//
+// Exhausted workers are reported as exhausted, never as a strength (the model stops being valid there): a
+// worker exhausted by t sorts below every capacity at t, and a percentile whose type-7 lower rank falls among
+// them is NaN here ("exhausted" in the outputs); otherwise it is the capacity of the non-exhausted workers at
+// that rank.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "studies/runs/population_summary.hpp"
+
+namespace ergopop::studies {
+
+struct ShiftJoint {
+  std::string label;
+  std::vector<PercentileValues> capacity;      // per reporting time; NaN: the percentile is exhausted
+  std::vector<double> fraction_exhausted;      // per reporting time: endurance < t
+  PercentileValues endurance_s{};              // ∞: not exhausted within the task
+  PercentileValues exhausted_cycle{};          // 1-based cycle of exhaustion, ∞: not exhausted
+  std::uint64_t exhausted = 0;                 // within the task
+  DistributionSummary endurance_of_exhausted;  // moments over the exhausted workers
+  DistributionSummary capacity_at_end;         // moments over the workers not exhausted at the end
+};
+
+// The smallest rest appended to every cycle that meets the study's work_rest_target, by bisection.
+struct WorkRestAnswer {
+  double population_share = 0.0;
+  double strength_fraction = 0.0;
+  bool found = false;            // false: no rest up to max_rest_s suffices
+  bool needs_no_rest = false;    // the task as given meets the target
+  double rest_s = 0.0;           // upper end of the bracket: a rest that meets the target
+  double tolerance_s = 0.0;      // the bracket's width: the answer lies in (rest − tol, rest]
+  double cycles_per_hour = 0.0;  // 3600 / (cycle + rest)
+  double max_rest_s = 0.0;       // the largest rest tried
+  double share_meeting = 0.0;    // at rest_s (or at max_rest_s when not found)
+  std::uint64_t runs = 0;        // population runs made
+};
+
+struct ShiftSummary {
+  std::uint64_t workers = 0;
+  std::uint64_t seed = 0;
+  double cycle_s = 0.0;
+  double duration_s = 0.0;
+  std::uint64_t cycles = 0;  // cycles started (the last one cut when the shift ends within it)
+  std::vector<double> time_s;
+  std::string quantile_method;
+  double quantile_rank_error_bound = 0.0;
+  std::vector<ShiftJoint> joints;
+  std::optional<WorkRestAnswer> work_rest;
+};
+
+}  // namespace ergopop::studies
