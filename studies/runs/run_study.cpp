@@ -9,6 +9,7 @@
 #include "studies/runs/percent_capable.hpp"
 #include "studies/runs/population_run.hpp"
 #include "studies/runs/shift_run.hpp"
+#include "studies/runs/work_rest_search.hpp"
 
 namespace ergopop::studies {
 
@@ -21,6 +22,8 @@ RunResult run_study(const Study& study, const engine::RunOptions& options, bool 
     const PhaseFatigueEvaluator phases(study, model, times);
     result.strength_provenance = model.strengths().strength_provenance();
     result.shift = run_shift_population(study, PopulationEvaluator(phases), study.workers, options);
+    if (study.task.work_rest_target)
+      result.shift->work_rest = search_work_rest(study, study.workers, options);
     return result;
   }
   const StaticTaskModel model(study);

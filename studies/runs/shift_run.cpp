@@ -49,7 +49,9 @@ struct ShiftSketches {
 struct ShiftTally {
   std::vector<JointTally> joints;       // met_s: endurance of the exhausted; end_outcome: capacity at end
   std::vector<ShiftSketches> sketches;  // empty in exact mode
+  std::uint64_t meeting_target = 0;
   void merge(const ShiftTally& other) {
+    meeting_target += other.meeting_target;
     for (std::size_t j = 0; j < joints.size(); ++j) joints[j].merge(other.joints[j]);
     for (std::size_t j = 0; j < sketches.size(); ++j) sketches[j].merge(other.sketches[j]);
   }
@@ -82,16 +84,17 @@ PercentileValues sketch_values(const engine::QuantileSketch& sketch) {
 class ShiftRun {
  public:
   ShiftRun(const Study& study, const PopulationEvaluator& evaluator, std::uint64_t workers,
-           const engine::RunOptions& options)
+           const engine::RunOptions& options, std::uint64_t exact_value_limit)
       : evaluator_(evaluator),
         phases_(*evaluator.phases()),
         sampler_(study, evaluator.model()),
         options_(options),
         workers_(workers),
         seed_(study.seed),
+        target_fraction_(study.task.work_rest_target ? study.task.work_rest_target->strength_fraction : 0.0),
         times_(reporting_times(study.task)) {
     const std::uint64_t per_worker = evaluator.joint_count() * (times_.size() + 2);
-    exact_ = workers <= kShiftExactValueLimit / std::max<std::uint64_t>(per_worker, 1);
+    exact_ = workers <= exact_value_limit / std::max<std::uint64_t>(per_worker, 1);
     if (exact_)
       for (std::size_t j = 0; j < evaluator.joint_count(); ++j) stored_.emplace_back(workers, times_.size());
   }
@@ -124,9 +127,11 @@ class ShiftRun {
     const std::uint64_t workers = workers_;
     for (std::uint64_t i = first; i < end; ++i) {
       sampler_.draw(i, worker);
+      bool meets = true;
       for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
         const ShiftOutcome out = evaluator_.evaluate_shift(j, worker, probes, capacity);
         JointTally& t = tally.joints[j];
+        meets = meets && out.endurance_s >= duration_s && capacity.back() >= target_fraction_;
         if (out.endurance_s < duration_s) {
           t.met_s.add(out.endurance_s);
           t.add_not_sustaining(out.endurance_s, times);
@@ -145,6 +150,7 @@ class ShiftRun {
           for (std::size_t c = 0; c < time_count; ++c) s.capacity[c].add(capacity[c]);
         }
       }
+      tally.meeting_target += meets ? 1U : 0U;
     }
     for (ShiftSketches& s : tally.sketches) s.seal();
   }
@@ -178,6 +184,7 @@ class ShiftRun {
     summary.quantile_method =
         exact_ ? "exact (Hyndman-Fan type 7)" : "streaming sketch (engine/quantile_sketch.hpp)";
     if (workers_ == 0) return summary;
+    summary.meeting_target = total.meeting_target;
     const std::vector<PercentileValues> exact = exact_ ? select_exact() : std::vector<PercentileValues>();
     const std::size_t columns = times_.size() + 2;
     for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
@@ -217,6 +224,7 @@ class ShiftRun {
   const engine::RunOptions options_;
   const std::uint64_t workers_;
   const std::uint64_t seed_;
+  const double target_fraction_;
   const std::vector<double> times_;
   bool exact_ = true;
   std::vector<StoredShift> stored_;
@@ -225,10 +233,11 @@ class ShiftRun {
 }  // namespace
 
 ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator& evaluator,
-                                  std::uint64_t workers, const engine::RunOptions& options) {
+                                  std::uint64_t workers, const engine::RunOptions& options,
+                                  std::uint64_t exact_value_limit) {
   if (evaluator.form() != OutcomeForm::phases)
     throw std::invalid_argument("run_shift_population: the evaluator is not of a task of phases");
-  return ShiftRun(study, evaluator, workers, options).run();
+  return ShiftRun(study, evaluator, workers, options, exact_value_limit).run();
 }
 
 ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options) {

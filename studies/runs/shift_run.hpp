@@ -18,9 +18,11 @@ namespace ergopop::studies {
 // Stored values (workers × joints × (reporting times + 2)) up to which the quantiles are exact (400 MB).
 inline constexpr std::uint64_t kShiftExactValueLimit = 50'000'000;
 
-// `evaluator` must be of OutcomeForm::phases (std::invalid_argument otherwise).
+// `evaluator` must be of OutcomeForm::phases (std::invalid_argument otherwise). `exact_value_limit`: the
+// stored values beyond which the sketch serves (tests lower it to compare both routes).
 ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator& evaluator,
-                                  std::uint64_t workers, const engine::RunOptions& options);
+                                  std::uint64_t workers, const engine::RunOptions& options,
+                                  std::uint64_t exact_value_limit = kShiftExactValueLimit);
 
 // The whole run of a study with task.phases: the task model, the evaluator, the population, and the
 // work–rest answer when the study asks for one (studies/runs/work_rest_search.hpp).

@@ -51,6 +51,9 @@ struct ShiftSummary {
   std::string quantile_method;
   double quantile_rank_error_bound = 0.0;
   std::vector<ShiftJoint> joints;
+  // With task.work_rest_target: the workers not exhausted at any joint who keep at least strength_fraction
+  // of their strength at every joint at the end of the task.
+  std::uint64_t meeting_target = 0;
   std::optional<WorkRestAnswer> work_rest;
 };
 

@@ -1,0 +1,86 @@
+#include "studies/runs/work_rest_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "studies/runs/shift_run.hpp"
+
+namespace ergopop::studies {
+
+namespace {
+// Upper end of the search, in cycle lengths [choice: a rest eight times the work it follows is beyond any
+// practical schedule].
+constexpr double kMaxRestCycles = 8.0;
+constexpr double kMinTolerance_s = 0.1;
+constexpr double kRelativeTolerance = 0.005;
+}  // namespace
+
+Study with_rest_per_cycle(const Study& study, double rest_s) {
+  Study out = study;
+  if (!(rest_s > 0.0)) return out;
+  TaskPhase rest;
+  rest.kind = TaskPhase::Kind::rest;
+  rest.duration_s = rest_s;
+  rest.source_location = study.task.work_rest_target ? study.task.work_rest_target->source_location : "";
+  out.task.phases.push_back(rest);
+  out.task.cycle_s += rest_s;
+  if (out.task.shift) {
+    out.task.cycle_repeat =
+        static_cast<std::uint64_t>(std::ceil(out.task.duration_s / out.task.cycle_s - 1e-9));
+  } else {
+    out.task.duration_s = out.task.cycle_s * static_cast<double>(out.task.cycle_repeat);
+  }
+  return out;
+}
+
+WorkRestAnswer search_work_rest(const Study& study, std::uint64_t workers,
+                                const engine::RunOptions& options) {
+  if (!study.task.work_rest_target) throw std::invalid_argument("search_work_rest: the study has no target");
+  const WorkRestTarget& target = *study.task.work_rest_target;
+  WorkRestAnswer answer;
+  answer.population_share = target.population_share;
+  answer.strength_fraction = target.strength_fraction;
+  const auto share_at = [&](double rest_s) {
+    ++answer.runs;
+    const ShiftSummary s = run_shift_study(with_rest_per_cycle(study, rest_s), workers, options);
+    return workers == 0 ? 0.0 : static_cast<double>(s.meeting_target) / static_cast<double>(workers);
+  };
+  const double cycle_s = study.task.cycle_s;
+  const double share_without = share_at(0.0);
+  if (share_without >= target.population_share) {
+    answer.found = true;
+    answer.needs_no_rest = true;
+    answer.share_meeting = share_without;
+    answer.cycles_per_hour = 3600.0 / cycle_s;
+    return answer;
+  }
+  answer.max_rest_s = kMaxRestCycles * cycle_s;
+  const double share_max = share_at(answer.max_rest_s);
+  if (share_max < target.population_share) {
+    answer.share_meeting = share_max;
+    return answer;
+  }
+  double low = 0.0;                 // fails
+  double high = answer.max_rest_s;  // meets
+  double share_high = share_max;
+  const double tolerance = std::max(kMinTolerance_s, kRelativeTolerance * cycle_s);
+  while (high - low > tolerance) {
+    const double middle = 0.5 * (low + high);
+    const double share = share_at(middle);
+    if (share >= target.population_share) {
+      high = middle;
+      share_high = share;
+    } else {
+      low = middle;
+    }
+  }
+  answer.found = true;
+  answer.rest_s = high;
+  answer.tolerance_s = high - low;
+  answer.share_meeting = share_high;
+  answer.cycles_per_hour = 3600.0 / (cycle_s + high);
+  return answer;
+}
+
+}  // namespace ergopop::studies
