@@ -1,6 +1,7 @@
 #include "studies/pipeline/phase_fatigue.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "models/joint_strength.hpp"
@@ -17,6 +18,12 @@ constexpr double kTimeTolerance = 1e-9;
 // exp(x) for 0 ≤ x ≤ 2⁻⁶ by its Taylor polynomial of degree 7: the remainder x⁸/8! < 9e-20 is below the
 // rounding of the result. A motion frame's f·Δt/(60 m) is of order 1e-4.
 constexpr double kSmallExponent = 0.015625;
+
+inline double exp_polynomial(double x) noexcept {
+  return 1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0 +
+                                          x * (1.0 / 24.0 +
+                                               x * (1.0 / 120.0 + x * (1.0 / 720.0 + x * (1.0 / 5040.0)))))));
+}
 
 inline double exp_small(double x) noexcept {
   if (!(x <= kSmallExponent)) return std::exp(x);
@@ -95,7 +102,7 @@ CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoeffici
     ra = a * g;
     rb = b * g + (1.0 - g);
   };
-  for (const CycleSegment& segment : model_->segments()) {
+  for (const CycleSegment& segment : model_->segments(j)) {
     std::size_t s = segment.first_step;
     if (segment.rest) {
       for (; p < probe_count && probe_step_[p] == s; ++p) {
@@ -105,15 +112,15 @@ CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoeffici
       rest_map(dt[s], a, b);
       continue;
     }
-    // A run of work steps from map (a0, b0): a_k = a0/ainv, b_k = b0/ainv, run_max = max f·ainv.
-    while (s < segment.end_step) {
+    // A run of work steps (f > 0: PhaseTaskModel::segments(j)) from map (a0, b0): a_k = a0/ainv,
+    // b_k = b0/ainv, run_max = max f·ainv.
+    {
       const double a0 = a;
       const double b0 = b;
       double ainv = 1.0;
       double run_max = -std::numeric_limits<double>::infinity();
       for (; s < segment.end_step; ++s) {
         const double f = std::abs(torque_nm(k[s], body)) * inv_strength;
-        if (f == 0.0 && recovery_per_s > 0.0) break;  // no load: the recovery model rests (below)
         for (; p < probe_count && probe_step_[p] == s; ++p) {
           const double at = ainv * std::exp(f * (probe_offset_s_[p] - start[s]) * inv_m_s);
           probes[p].map = {a0 / at, b0 / at};
@@ -125,14 +132,6 @@ CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoeffici
       critical = larger(critical, (run_max - b0) / a0);
       a = a0 / ainv;
       b = b0 / ainv;
-      if (s < segment.end_step) {  // a step without load under recovery: one rest step
-        for (; p < probe_count && probe_step_[p] == s; ++p) {
-          rest_map(probe_offset_s_[p] - start[s], probes[p].map.a, probes[p].map.b);
-          probes[p].critical = critical;
-        }
-        rest_map(dt[s], a, b);
-        ++s;
-      }
     }
   }
   // Probes at the cycle's end (an offset equal to its length never occurs; kept for safety).
@@ -146,7 +145,7 @@ double PhaseFatigueEvaluator::exhaustion_in_cycle(std::size_t j, const TorqueCoe
   const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
   const std::vector<double>& dt = model_->step_duration_s();
   const std::vector<double>& start = model_->step_start_s();
-  for (const CycleSegment& segment : model_->segments()) {
+  for (const CycleSegment& segment : model_->segments(j)) {
     for (std::size_t s = segment.first_step; s < segment.end_step; ++s) {
       if (start[s] >= limit_s) return std::numeric_limits<double>::infinity();
       const double step_s = std::min(dt[s], limit_s - start[s]);
@@ -179,19 +178,30 @@ ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoeffici
                                              double strength_nm, double resistance_min,
                                              std::span<CycleProbe> probes,
                                              std::span<double> capacity_out) const noexcept {
-  ShiftOutcome out;
-  const std::size_t times = time_cycle_.size();
-  if (!(strength_nm > 0.0)) {
-    // No strength (the normal law's far lower tail): the first load cannot be held (f = ∞, MET 0).
-    out.endurance_s = 0.0;
-    out.exhausted_cycle = 1.0;
-    for (std::size_t t = 0; t < times; ++t) capacity_out[t] = times_s_[t] > 0.0 ? kExhaustedCapacity : 1.0;
-    return out;
-  }
+  // No strength (the normal law's far lower tail): the first load cannot be held (f = ∞, MET 0).
+  if (!(strength_nm > 0.0)) return no_strength(capacity_out);
   const double inv_strength = 1.0 / strength_nm;
   const double inv_m_s = 1.0 / (kSecondsPerMinute * resistance_min);
   const double recovery_per_s = model_->recovers(j) ? recovery_rate_per_min_ / kSecondsPerMinute : 0.0;
   const CycleProbe cycle = cycle_pass(j, body, inv_strength, inv_m_s, recovery_per_s, probes);
+  return finish(j, body, inv_strength, inv_m_s, recovery_per_s, cycle, probes, capacity_out);
+}
+
+ShiftOutcome PhaseFatigueEvaluator::no_strength(std::span<double> capacity_out) const noexcept {
+  ShiftOutcome out;
+  out.endurance_s = 0.0;
+  out.exhausted_cycle = 1.0;
+  for (std::size_t t = 0; t < time_cycle_.size(); ++t)
+    capacity_out[t] = times_s_[t] > 0.0 ? kExhaustedCapacity : 1.0;
+  return out;
+}
+
+ShiftOutcome PhaseFatigueEvaluator::finish(std::size_t j, const TorqueCoefficients& body, double inv_strength,
+                                           double inv_m_s, double recovery_per_s, const CycleProbe& cycle,
+                                           std::span<const CycleProbe> probes,
+                                           std::span<double> capacity_out) const noexcept {
+  ShiftOutcome out;
+  const std::size_t times = time_cycle_.size();
   // The first cycle that starts at or below its critical capacity (the cut last one has its own).
   std::uint64_t n = models::first_exhausted_cycle(cycle.map, cycle.critical, full_cycles_);
   const std::uint64_t cycles = full_cycles_ + (partial_s_ > 0.0 ? 1 : 0);
@@ -218,6 +228,116 @@ ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoeffici
     capacity_out[t] = probe.map(models::cycle_start_capacity(cycle.map, time_cycle_[t]));
   }
   return out;
+}
+
+void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                           std::span<CycleProbe> probes, std::span<double> capacity_out,
+                                           std::span<ShiftOutcome> out) const noexcept {
+  constexpr std::size_t L = kWorkerBatch;
+  const ReportedJoint& joint = model_->strengths().joints()[j];
+  const std::size_t probe_count = probe_offset_s_.size();
+  const std::size_t time_count = time_cycle_.size();
+  const double recovery_per_s = model_->recovers(j) ? recovery_rate_per_min_ / kSecondsPerMinute : 0.0;
+  // Per lane: strength, resistance and body factors (a lane without strength runs with f = 0, unused).
+  std::array<double, L> inv_strength{};
+  std::array<double, L> inv_m_s{};
+  std::array<std::array<double, L>, 6> body{};
+  std::array<bool, L> strong{};
+  for (std::size_t l = 0; l < L; ++l) {
+    const double strength_nm = models::strength_at_percentile(
+        joint.worker_strength(batch.sex[l], batch.age_years[l], batch.stature_m[l], batch.mass_kg[l]),
+        batch.strength_z[joint.action_slot][l]);
+    strong[l] = strength_nm > 0.0;
+    inv_strength[l] = strong[l] ? 1.0 / strength_nm : 0.0;
+    inv_m_s[l] = 1.0 / (kSecondsPerMinute * batch.resistance_min[joint.group_slot][l]);
+    const TorqueCoefficients factors = body_factors(batch.stature_m[l], batch.mass_kg[l]);
+    for (std::size_t i = 0; i < 6; ++i) body[i][l] = factors[i];
+  }
+  const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
+  const std::vector<double>& dt = model_->step_duration_s();
+  const std::vector<double>& start = model_->step_start_s();
+  // The cycle pass of cycle_pass for the eight lanes at once: each frame's coefficients are read once for
+  // all of them, and the lanes' product chains interleave.
+  std::array<double, L> a;
+  std::array<double, L> b{};
+  std::array<double, L> critical;
+  std::array<double, L> largest_exponent{};
+  a.fill(1.0);
+  critical.fill(-std::numeric_limits<double>::infinity());
+  const auto lane_body = [&](std::size_t l) {
+    return TorqueCoefficients{body[0][l], body[1][l], body[2][l], body[3][l], body[4][l], body[5][l]};
+  };
+  std::size_t p = 0;
+  for (const CycleSegment& segment : model_->segments(j)) {
+    std::size_t s = segment.first_step;
+    if (segment.rest) {
+      for (; p < probe_count && probe_step_[p] == s; ++p) {
+        const double g =
+            recovery_per_s > 0.0 ? std::exp(-recovery_per_s * (probe_offset_s_[p] - start[s])) : 1.0;
+        for (std::size_t l = 0; l < L; ++l)
+          probes[l * probe_count + p] = {{a[l] * g, b[l] * g + (1.0 - g)}, critical[l]};
+      }
+      const double g = recovery_per_s > 0.0 ? std::exp(-recovery_per_s * dt[s]) : 1.0;
+      for (std::size_t l = 0; l < L; ++l) {
+        a[l] *= g;
+        b[l] = b[l] * g + (1.0 - g);
+      }
+      continue;
+    }
+    const std::array<double, L> a0 = a;
+    const std::array<double, L> b0 = b;
+    std::array<double, L> ainv;
+    std::array<double, L> run_max;
+    ainv.fill(1.0);
+    run_max.fill(-std::numeric_limits<double>::infinity());
+    while (s < segment.end_step) {
+      for (; p < probe_count && probe_step_[p] == s; ++p)
+        for (std::size_t l = 0; l < L; ++l) {
+          const double f = std::abs(torque_nm(k[s], lane_body(l))) * inv_strength[l];
+          const double at = ainv[l] * std::exp(f * (probe_offset_s_[p] - start[s]) * inv_m_s[l]);
+          probes[l * probe_count + p] = {{a0[l] / at, b0[l] / at},
+                                         larger(critical[l], (larger(run_max[l], f * at) - b0[l]) / a0[l])};
+        }
+      const std::size_t next =
+          p < probe_count && probe_step_[p] < segment.end_step ? probe_step_[p] : segment.end_step;
+      for (std::size_t step = s; step < next; ++step) {
+        const TorqueCoefficients& c = k[step];
+        const double dt_s = dt[step];
+        for (std::size_t l = 0; l < L; ++l) {
+          const double tau = c[0] * body[0][l] + c[1] * body[1][l] + c[2] * body[2][l] + c[3] * body[3][l] +
+                             c[4] * body[4][l] + c[5] * body[5][l];
+          const double f = std::abs(tau) * inv_strength[l];
+          const double x = f * dt_s * inv_m_s[l];
+          largest_exponent[l] = x > largest_exponent[l] ? x : largest_exponent[l];
+          ainv[l] *= exp_polynomial(x);
+          const double scaled = f * ainv[l];
+          run_max[l] = scaled > run_max[l] ? scaled : run_max[l];
+        }
+      }
+      s = next;
+    }
+    for (std::size_t l = 0; l < L; ++l) {
+      critical[l] = larger(critical[l], (run_max[l] - b0[l]) / a0[l]);
+      a[l] = a0[l] / ainv[l];
+      b[l] = b0[l] / ainv[l];
+    }
+  }
+  for (; p < probe_count; ++p)
+    for (std::size_t l = 0; l < L; ++l) probes[l * probe_count + p] = {{a[l], b[l]}, critical[l]};
+  for (std::size_t l = 0; l < lanes; ++l) {
+    const std::span<CycleProbe> lane_probes = probes.subspan(l * probe_count, probe_count);
+    const std::span<double> lane_capacity = capacity_out.subspan(l * time_count, time_count);
+    if (!strong[l]) {
+      out[l] = no_strength(lane_capacity);
+      continue;
+    }
+    CycleProbe cycle{{a[l], b[l]}, critical[l]};
+    // A step whose exponent the polynomial does not cover (a long frame, a tiny m): the lane again, exactly.
+    if (!(largest_exponent[l] <= kSmallExponent))
+      cycle = cycle_pass(j, lane_body(l), inv_strength[l], inv_m_s[l], recovery_per_s, lane_probes);
+    out[l] = finish(j, lane_body(l), inv_strength[l], inv_m_s[l], recovery_per_s, cycle, lane_probes,
+                    lane_capacity);
+  }
 }
 
 }  // namespace ergopop::studies

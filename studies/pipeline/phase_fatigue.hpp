@@ -66,11 +66,25 @@ class PhaseFatigueEvaluator {
                         double resistance_min, std::span<CycleProbe> probes,
                         std::span<double> capacity_out) const noexcept;
 
+  // The eight workers of `batch` at once (the first `lanes` of them reported), bitwise as evaluate() gives
+  // each: every step's coefficients are read once per batch rather than once per worker, and the lanes'
+  // computations interleave. probes: kWorkerBatch × probe_count(), capacity_out kWorkerBatch × time_count()
+  // (lane-major), out kWorkerBatch. Allocation-free.
+  void evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                      std::span<CycleProbe> probes, std::span<double> capacity_out,
+                      std::span<ShiftOutcome> out) const noexcept;
+
  private:
   // One pass over the cycle: its map and critical capacity, and the probes.
   [[nodiscard]] CycleProbe cycle_pass(std::size_t j, const TorqueCoefficients& body, double inv_strength,
                                       double inv_m_s, double recovery_per_s,
                                       std::span<CycleProbe> probes) const noexcept;
+  // From the cycle pass to the outcome: the exhausted cycle, the exact time within it, the capacities.
+  [[nodiscard]] ShiftOutcome finish(std::size_t j, const TorqueCoefficients& body, double inv_strength,
+                                    double inv_m_s, double recovery_per_s, const CycleProbe& cycle,
+                                    std::span<const CycleProbe> probes,
+                                    std::span<double> capacity_out) const noexcept;
+  [[nodiscard]] ShiftOutcome no_strength(std::span<double> capacity_out) const noexcept;
   // The exact time of exhaustion within a cycle that starts at capacity c and lasts `limit_s`, or ∞.
   [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body, double inv_strength,
                                            double inv_m_s, double recovery_per_s, double c,

@@ -97,6 +97,7 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     segments_.push_back(segment);
   }
   start_s_.push_back(cycle_s_);
+  split_unloaded_steps();
   const TorqueCoefficients reference =
       body_factors(study.population.reference_stature_m, study.population.reference_mass_kg);
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -106,6 +107,37 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     reference_peak_nm_.push_back(peak);
   }
   strengths_ = std::make_unique<StaticTaskModel>(study, reference_peak_nm_);
+}
+
+// A work step whose coefficients are all zero at a joint loads nothing there (f = 0 for every worker): the
+// fatigue models rest there (models/ma_recovery_model.hpp), so it becomes a rest segment of its own in that
+// joint's segments, and the per-worker loop over work steps never meets f = 0.
+void PhaseTaskModel::split_unloaded_steps() {
+  for (std::size_t j = 0; j < coefficients_.size(); ++j) joint_segments_.push_back(split_unloaded_steps(j));
+}
+
+std::vector<CycleSegment> PhaseTaskModel::split_unloaded_steps(std::size_t j) const {
+  const auto unloaded = [this, j](std::size_t s) {
+    for (double k : coefficients_[j][s])
+      if (k != 0.0) return false;
+    return true;
+  };
+  std::vector<CycleSegment> split;
+  for (const CycleSegment& segment : segments_) {
+    if (segment.rest) {
+      split.push_back(segment);
+      continue;
+    }
+    std::size_t first = segment.first_step;
+    for (std::size_t s = segment.first_step; s < segment.end_step; ++s) {
+      if (!unloaded(s)) continue;
+      if (s > first) split.push_back({false, first, s});
+      split.push_back({true, s, s + 1});
+      first = s + 1;
+    }
+    if (first < segment.end_step) split.push_back({false, first, segment.end_step});
+  }
+  return split;
 }
 
 }  // namespace ergopop::studies

@@ -50,7 +50,11 @@ class PhaseTaskModel {
   [[nodiscard]] const StaticTaskModel& strengths() const { return *strengths_; }
   [[nodiscard]] std::size_t joint_count() const { return coefficients_.size(); }
   [[nodiscard]] std::size_t step_count() const { return duration_s_.size(); }
+  // The phases' segments (a motion or hold is one work segment, a rest one rest segment).
   [[nodiscard]] const std::vector<CycleSegment>& segments() const { return segments_; }
+  // Joint j's segments: as segments(), with every step that loads nothing at joint j (all coefficients
+  // zero) a rest segment of its own, so that a work step of joint j always has f > 0.
+  [[nodiscard]] const std::vector<CycleSegment>& segments(std::size_t j) const { return joint_segments_[j]; }
   // Per step: its duration and start time within the cycle (s); start_s has step_count() + 1 entries.
   [[nodiscard]] const std::vector<double>& step_duration_s() const { return duration_s_; }
   [[nodiscard]] const std::vector<double>& step_start_s() const { return start_s_; }
@@ -72,6 +76,9 @@ class PhaseTaskModel {
   std::vector<bool> recovers_;
   std::vector<double> reference_peak_nm_;
   double cycle_s_ = 0.0;
+  void split_unloaded_steps();
+  [[nodiscard]] std::vector<CycleSegment> split_unloaded_steps(std::size_t j) const;
+  std::vector<std::vector<CycleSegment>> joint_segments_;
   std::unique_ptr<StaticTaskModel> strengths_;
 };
 

@@ -64,6 +64,12 @@ class PopulationEvaluator {
                                             std::span<double> capacity_out) const noexcept {
     return phases_->evaluate(j, worker, probes, capacity_out);
   }
+  // Phases, eight workers at a time (PhaseFatigueEvaluator::evaluate_batch). Allocation-free.
+  void evaluate_shift_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                            std::span<CycleProbe> probes, std::span<double> capacity_out,
+                            std::span<ShiftOutcome> out) const noexcept {
+    phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out);
+  }
 
   // Closed form: joint j's endurance and decay rate for the eight workers of `batch`. Allocation-free.
   void evaluate_batch(std::size_t j, const WorkerBatch& batch, JointOutcomeLanes& out) const noexcept {

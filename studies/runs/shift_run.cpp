@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -116,41 +117,52 @@ class ShiftRun {
     return tally;
   }
 
+  // Eight workers at a time (PhaseFatigueEvaluator::evaluate_batch); each joint's tally and sketches still
+  // take the workers in index order.
   void accumulate(std::uint64_t first, std::uint64_t end, ShiftTally& tally) {
     // The block's scratch, allocated before its loop.
-    std::vector<CycleProbe> probes(phases_.probe_count());
-    std::vector<double> capacity(times_.size());
-    WorkerDraws worker;
     const std::size_t time_count = times_.size();
+    std::vector<CycleProbe> probes(kWorkerBatch * phases_.probe_count());
+    std::vector<double> capacity(kWorkerBatch * time_count);
+    std::array<ShiftOutcome, kWorkerBatch> outcomes;
+    WorkerBatch batch;
     const std::span<const double> times(times_);
     const double duration_s = phases_.duration_s();
     const std::uint64_t workers = workers_;
-    for (std::uint64_t i = first; i < end; ++i) {
-      sampler_.draw(i, worker);
-      bool meets = true;
+    for (std::uint64_t batch_first = first; batch_first < end; batch_first += kWorkerBatch) {
+      sampler_.draw_batch(batch_first, batch);
+      const std::size_t lanes = std::min<std::uint64_t>(end - batch_first, kWorkerBatch);
+      std::array<bool, kWorkerBatch> meets;
+      meets.fill(true);
       for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
-        const ShiftOutcome out = evaluator_.evaluate_shift(j, worker, probes, capacity);
+        evaluator_.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes);
         JointTally& t = tally.joints[j];
-        meets = meets && out.endurance_s >= duration_s && capacity.back() >= target_fraction_;
-        if (out.endurance_s < duration_s) {
-          t.met_s.add(out.endurance_s);
-          t.add_not_sustaining(out.endurance_s, times);
-        } else {
-          t.end_outcome.add(capacity.back());
-        }
-        if (exact_) {
-          StoredShift& s = stored_[j];
-          s.endurance[i] = out.endurance_s;
-          s.cycle[i] = out.exhausted_cycle;
-          for (std::size_t c = 0; c < time_count; ++c) s.capacity[c * workers + i] = capacity[c];
-        } else {
-          ShiftSketches& s = tally.sketches[j];
-          s.endurance.add(out.endurance_s);
-          s.cycle.add(out.exhausted_cycle);
-          for (std::size_t c = 0; c < time_count; ++c) s.capacity[c].add(capacity[c]);
+        for (std::size_t l = 0; l < lanes; ++l) {
+          const ShiftOutcome& out = outcomes[l];
+          const double* lane_capacity = &capacity[l * time_count];
+          const double at_end = lane_capacity[time_count - 1];
+          meets[l] = meets[l] && out.endurance_s >= duration_s && at_end >= target_fraction_;
+          if (out.endurance_s < duration_s) {
+            t.met_s.add(out.endurance_s);
+            t.add_not_sustaining(out.endurance_s, times);
+          } else {
+            t.end_outcome.add(at_end);
+          }
+          const std::uint64_t i = batch_first + l;
+          if (exact_) {
+            StoredShift& s = stored_[j];
+            s.endurance[i] = out.endurance_s;
+            s.cycle[i] = out.exhausted_cycle;
+            for (std::size_t c = 0; c < time_count; ++c) s.capacity[c * workers + i] = lane_capacity[c];
+          } else {
+            ShiftSketches& s = tally.sketches[j];
+            s.endurance.add(out.endurance_s);
+            s.cycle.add(out.exhausted_cycle);
+            for (std::size_t c = 0; c < time_count; ++c) s.capacity[c].add(lane_capacity[c]);
+          }
         }
       }
-      tally.meeting_target += meets ? 1U : 0U;
+      for (std::size_t l = 0; l < lanes; ++l) tally.meeting_target += meets[l] ? 1U : 0U;
     }
     for (ShiftSketches& s : tally.sketches) s.seal();
   }
