@@ -1,0 +1,95 @@
+// The eight-lane route of studies/pipeline/phase_fatigue.hpp (evaluate_batch, what the population run uses)
+// gives bitwise what the per-worker route gives each worker, and neither allocates (docs/architecture.md,
+// "The per-worker loop allocates nothing").
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "studies/input/reporting_times.hpp"
+#include "studies/input/study_parser.hpp"
+#include "studies/pipeline/phase_fatigue.hpp"
+#include "studies/pipeline/phase_task_model.hpp"
+#include "studies/pipeline/worker_sampler.hpp"
+#include "tests/support/counting_operator_new.hpp"
+
+namespace ergopop::studies {
+namespace {
+
+const char* kStudy = R"(name: t
+task:
+  reporting_interval_s: 7
+  phases:
+    - hold:
+        duration_s: 12
+        state:
+          posture_deg: {right_shoulder_flexion: 80, right_elbow_flexion: 20}
+          loads:
+            - point: right_hand
+              force_n: [0, 0, -30]
+    - rest: {duration_s: 4}
+    - hold:
+        duration_s: 3
+        state:
+          posture_deg: {right_shoulder_flexion: 20}
+  cycle: {shift_s: 200}
+population:
+  female_fraction: 0.4
+  reference_body: {stature_m: 1.759, mass_kg: 78.9}
+  male: {set: 3dsspp_2016, stature_mass_correlation: 0.5}
+  female: {set: 3dsspp_2016, stature_mass_correlation: 0.5}
+joints:
+  - label: shoulder
+    joint: right_shoulder_flexion
+    muscle_group: shoulder
+    strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3, cv: 0.25, female_ratio: 0.6}
+    fatigue_model: ma_recovery
+  - label: elbow
+    joint: right_elbow_flexion
+    muscle_group: elbow
+    strength: {model: calibrated, action: elbow_flexion, relative_load_at_mean: 0.1, cv: 0.25, female_ratio: 0.6}
+workers: 64
+seed: 5
+)";
+
+TEST(PhaseFatigueBatch, SameBitsAsPerWorkerAndNoAllocation) {
+  const Study study = parse_study(kStudy, "t.yaml");
+  const PhaseTaskModel model(study);
+  const std::vector<double> times = reporting_times(study.task);
+  const PhaseFatigueEvaluator evaluator(study, model, times);
+  const WorkerSampler sampler(study, model.strengths());
+  const std::size_t probes = evaluator.probe_count();
+  const std::size_t n_times = evaluator.time_count();
+  std::vector<CycleProbe> batch_probes(kWorkerBatch * probes);
+  std::vector<double> batch_capacity(kWorkerBatch * n_times);
+  std::array<ShiftOutcome, kWorkerBatch> outcomes;
+  std::vector<CycleProbe> one_probes(probes);
+  std::vector<double> one_capacity(n_times);
+  WorkerBatch batch;
+  WorkerDraws worker;
+  int exhausted = 0;
+  for (std::uint64_t first = 0; first < 256; first += kWorkerBatch) {
+    sampler.draw_batch(first, batch);
+    for (std::size_t j = 0; j < model.joint_count(); ++j) {
+      const long before = g_allocations.load();
+      evaluator.evaluate_batch(j, batch, kWorkerBatch, batch_probes, batch_capacity, outcomes);
+      EXPECT_EQ(g_allocations.load() - before, 0);
+      for (std::size_t l = 0; l < kWorkerBatch; ++l) {
+        sampler.draw(first + l, worker);
+        const long before_one = g_allocations.load();
+        const ShiftOutcome one = evaluator.evaluate(j, worker, one_probes, one_capacity);
+        EXPECT_EQ(g_allocations.load() - before_one, 0);
+        EXPECT_EQ(one.endurance_s, outcomes[l].endurance_s) << first + l;
+        EXPECT_EQ(one.exhausted_cycle, outcomes[l].exhausted_cycle);
+        for (std::size_t t = 0; t < n_times; ++t) EXPECT_EQ(one_capacity[t], batch_capacity[l * n_times + t]);
+        exhausted += std::isfinite(one.endurance_s) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(exhausted, 0);
+}
+
+}  // namespace
+}  // namespace ergopop::studies
