@@ -140,6 +140,33 @@ Plot strength_band_plot(const RunResult& result, std::size_t joint) {
   return p;
 }
 
+Plot shift_band_plot(const RunResult& result, std::size_t joint) {
+  const ShiftSummary& shift = *result.shift;
+  const ShiftJoint& j = shift.joints[joint];
+  const std::vector<double>& t = shift.time_s;
+  // engine::kReportPercentiles: 1, 5, 10, 25, 50, 75, 90, 95, 99 %; an exhausted percentile is NaN (skipped).
+  const auto column = [&](std::size_t i) {
+    std::vector<double> v;
+    for (const PercentileValues& at : j.capacity) v.push_back(100.0 * at[i]);
+    return v;
+  };
+  Plot p;
+  p.id = fmt::format("fig-{}-shift", slug(j.label));
+  p.title = fmt::format("{}: HS(t)/HS_max over the task", j.label);
+  p.subtitle = fmt::format("{} cycles of {:g} s; {:.1f} % of the {} workers exhausted by the end",
+                           shift.cycles, shift.cycle_s, 100.0 * j.fraction_exhausted.back(), shift.workers);
+  p.x_label = "time [s]";
+  p.y_label = "HS(t)/HS_max, workers exhausted [%]";
+  p.x_max = t.empty() ? 1.0 : t.back();
+  p.y_max = 100.0;
+  p.bands.push_back({"5–95 % of the workers", t, column(1), column(7), 222});
+  p.bands.push_back({"25–75 % of the workers", t, column(3), column(5), 170});
+  p.series.push_back({"median worker", t, column(4), LineStyle::solid, Marker::circle, false});
+  p.series.push_back({"workers exhausted by t", t, scaled(j.fraction_exhausted, 100.0), LineStyle::dashed,
+                      Marker::none, true});
+  return p;
+}
+
 Plot met_by_strength_plot(const RunResult& result, std::size_t joint) {
   const StrengthPercentileCurve& curve = result.met_by_strength;
   const JointGrid& g = curve.grid.joints[joint];

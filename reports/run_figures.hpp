@@ -22,6 +22,9 @@ SurvivalPoints survival_points(const studies::JointPopulation& joint, const std:
 
 Plot survival_plot(const studies::RunResult& result, std::size_t joint);
 Plot strength_band_plot(const studies::RunResult& result, std::size_t joint);
+// A task of phases (result.shift): the HS(t)/HS_max bands over the whole task and the share exhausted by t;
+// a band stops where its percentile falls among the exhausted.
+Plot shift_band_plot(const studies::RunResult& result, std::size_t joint);
 Plot met_by_strength_plot(const studies::RunResult& result, std::size_t joint);
 // Empty (no bars) when the run kept no histogram (streaming quantiles beyond 2·10⁷ workers).
 Plot met_histogram_plot(const studies::RunResult& result, std::size_t joint);

@@ -104,7 +104,16 @@ std::string render_run_html(const RunResult& r) {
   HtmlPage page(fmt::format("ergopop {}: {}", kVersion, s.name));
   page.heading(1, fmt::format("ergopop {}: {}", kVersion, s.name));
   if (!s.description.empty()) page.paragraph(s.description);
-  if (r.shift) {  // a task of phases: its own tables (reports/shift_tables.hpp)
+  if (r.shift) {  // a task of phases: its bands over the task, then its tables (reports/shift_tables.hpp)
+    for (std::size_t j = 0; j < r.shift->joints.size(); ++j) {
+      const Plot plot = shift_band_plot(r, j);
+      page.figure(
+          svg_plot(plot),
+          "Normalized strength HS(t)/HS_max over the whole task: the population's median and bands, and "
+          "the share of the workers exhausted by t (dashed). Exhausted workers are counted as "
+          "exhausted, never as a strength: a band's edge stops where that percentile is exhausted.",
+          plot.id);
+    }
     page.raw(html_sections(run_document(r)));
     return page.finish();
   }

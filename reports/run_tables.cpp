@@ -139,6 +139,10 @@ TableSection population_section(const PopulationSummary& p, double duration_s, b
   if (p.quantile_rank_error_bound > 0.0)
     quantiles += fmt::format(", rank error ≤ {:.3g} %", 100 * p.quantile_rank_error_bound);
   TableSection section{fmt::format("Population: {} workers", p.workers), {quantiles + "."}, {}};
+  section.notes.push_back(
+      "Exhausted workers are reported as exhausted, never as a strength: a worker exhausted by t ranks below "
+      "every HS(t)/HS_max, and a percentile whose type-7 lower rank falls among them reads \"exhausted\" "
+      "(JSON null); otherwise it is the type-7 HS(t) at that rank.");
   for (const JointPopulation& j : p.joints) {
     Table t{fmt::format("population.{}", j.label),
             j.label,
@@ -172,7 +176,9 @@ TableSection population_section(const PopulationSummary& p, double duration_s, b
                                                     percent(j.fraction_exhausted[time])),
                                         fmt::format("normalized_strength.t={:g}s", p.time_s[time])),
                             Cell::empty(), Cell::empty(), Cell::empty()};
-      for (double v : j.normalized_strength[time]) row.push_back(percent_cell(v));
+      // NaN: the percentile falls among the exhausted (studies/runs/exhausted_percentiles.hpp).
+      for (double v : j.normalized_strength[time])
+        row.push_back(std::isnan(v) ? Cell::missing("exhausted") : percent_cell(v));
       t.add_row(std::move(row), "fraction");
     }
     section.tables.push_back(std::move(t));

@@ -544,8 +544,9 @@ Study parse_study(const std::string& text, const std::string& source) {
   s.workers = in.count(in.required(root, "workers"), "workers", 1, kMaxWorkers);
   s.seed = in.count(in.required(root, "seed"), "seed", 0, std::numeric_limits<std::uint64_t>::max());
   if (root["validation"] && s.task.has_phases())
-    in.fail(root["validation"], "validation (a 40-worker-style experiment) applies to a held posture, not to "
-                                "a task of phases; remove it");
+    in.fail(root["validation"],
+            "validation (a 40-worker-style experiment) applies to a held posture, not to "
+            "a task of phases; remove it");
   if (root["validation"]) s.validation = parse_validation(in, root["validation"], s.joints);
   return s;
 }

@@ -20,6 +20,7 @@
 #include "studies/input/reporting_times.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/pipeline/population_workspace.hpp"
+#include "studies/runs/exhausted_percentiles.hpp"
 #include "studies/runs/joint_tally.hpp"
 
 namespace ergopop::studies {
@@ -218,14 +219,18 @@ class PopulationRun {
           t.add_not_sustaining(endurance_s, times);
         StoredJointOutcomes& s = stored_[j];
         s.met_s[i] = endurance_s;
-        for (std::size_t c = 0; c < time_count; ++c) s.curve[c * workers + i] = ws.capacity[c];
+        // A worker exhausted by t sorts below every capacity (exhausted_percentiles.hpp): the model's value
+        // past exhaustion is not a strength.
+        for (std::size_t c = 0; c < time_count; ++c)
+          s.curve[c * workers + i] = endurance_s < times[c] ? kExhaustedCapacity : ws.capacity[c];
       }
     }
   }
 
   // Column c of joint j (see columns()); empty when it has no values (no worker sustains the task).
   [[nodiscard]] std::optional<engine::Type7Selection> select_column(std::size_t j, std::size_t c,
-                                                                    std::uint64_t not_sustaining) const {
+                                                                    const JointTally& tally) const {
+    const std::uint64_t not_sustaining = tally.not_sustaining;
     using engine::SelectOrder;
     using engine::Type7Selection;
     const StoredJointOutcomes& s = stored_[j];
@@ -259,7 +264,7 @@ class PopulationRun {
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, selections.size(), [&](std::size_t k) {
         const std::size_t j = k / columns();
-        selections[k] = select_column(j, k % columns(), total.joints[j].not_sustaining);
+        selections[k] = select_column(j, k % columns(), total.joints[j]);
       });
     });
     return selections;
@@ -294,6 +299,7 @@ class PopulationRun {
           if (column[times_.size() + 1])
             out.reduction_at_end.percentiles = column[times_.size() + 1]->percentiles();
         }
+        apply_exhausted_rule(total.joints[j], out);
         if (figure_histograms_) add_histograms(j, out);
         continue;
       }
@@ -302,11 +308,25 @@ class PopulationRun {
       if (s.sustained_rate.count() > 0)
         out.reduction_at_end.percentiles = sketch_percentiles(s.sustained_rate, false, reduction);
       for (double t : times_) out.normalized_strength.push_back(sketch_percentiles(s.rate, true, hs_at(t)));
+      apply_exhausted_rule(total.joints[j], out);
       summary.quantile_rank_error_bound =
           std::max({summary.quantile_rank_error_bound, s.met_s.rank_error_bound(), s.rate.rank_error_bound(),
                     s.sustained_rate.rank_error_bound()});
     }
     return summary;
+  }
+
+  // Exhausted workers are reported as exhausted (studies/runs/exhausted_percentiles.hpp): the HS(t)
+  // percentiles that fall among the workers exhausted by t become NaN. The load-history form stores the
+  // exhausted as kExhaustedCapacity, so the others are the non-exhausted workers' HS at that rank. The closed
+  // form ranks every worker's exp(−rate·t) from one stored rate per worker (what keeps it at 20 M workers/s):
+  // there the exhausted workers' model values, each below its own load, can still interleave with the
+  // non-exhausted ones at the low ranks past the exhausted share (the drilling shoulder's P10 at 30 s: 55.2 %
+  // against 53.8 % with the exhausted ranked first). Selecting per time among the non-exhausted would be
+  // exact but cost 3× the run (measured); not done.
+  void apply_exhausted_rule(const JointTally& tally, JointPopulation& out) const {
+    for (std::size_t t = 0; t < out.normalized_strength.size(); ++t)
+      out.normalized_strength[t] = with_exhausted(out.normalized_strength[t], workers_, tally.exhausted[t]);
   }
 
   // The report's histograms from the stored outcomes (exact mode, in parallel): MET up to its 99th percentile

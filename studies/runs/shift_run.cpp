@@ -19,6 +19,7 @@
 #include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
+#include "studies/runs/exhausted_percentiles.hpp"
 #include "studies/runs/joint_tally.hpp"
 
 namespace ergopop::studies {
@@ -66,15 +67,6 @@ struct StoredShift {
   engine::OutcomeBuffer cycle;
   engine::OutcomeBuffer capacity;
 };
-
-// The exhausted rule (shift_summary.hpp): percentile i is NaN when its type-7 lower rank is among the
-// `exhausted` lowest of n.
-PercentileValues with_exhausted(PercentileValues values, std::uint64_t n, std::uint64_t exhausted) {
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (engine::type7_point(n, engine::kReportPercentiles[i]).low_rank < exhausted)
-      values[i] = std::numeric_limits<double>::quiet_NaN();
-  return values;
-}
 
 PercentileValues sketch_values(const engine::QuantileSketch& sketch) {
   PercentileValues out{};

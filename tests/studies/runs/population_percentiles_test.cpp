@@ -75,9 +75,17 @@ TEST(PopulationPercentiles, EqualSortedBruteForceForEveryOutput) {
       EXPECT_EQ(out.met_s.percentiles[i], type7(b.met_s, p)) << out.label << " MET p = " << p;
       EXPECT_EQ(out.reduction_at_end.percentiles[i], type7(b.reduction, p))
           << out.label << " reduction p = " << p;
-      for (std::size_t t = 0; t < b.hs.size(); ++t)
-        EXPECT_EQ(out.normalized_strength[t][i], type7(b.hs[t], p))
-            << out.label << " HS(" << summary.time_s[t] << " s) p = " << p;
+      // The exhausted rule (studies/runs/exhausted_percentiles.hpp): "exhausted" (NaN) when the type-7
+      // lower rank is among the workers exhausted by t (MET < t), else every worker's HS at that rank.
+      for (std::size_t t = 0; t < b.hs.size(); ++t) {
+        const auto exhausted = static_cast<double>(std::count_if(
+            b.met_s.begin(), b.met_s.end(), [&](double met) { return met < summary.time_s[t]; }));
+        const double v = out.normalized_strength[t][i];
+        if (std::floor(static_cast<double>(kWorkers - 1) * p) < exhausted)
+          EXPECT_TRUE(std::isnan(v)) << out.label << " HS(" << summary.time_s[t] << " s) p = " << p;
+        else
+          EXPECT_EQ(v, type7(b.hs[t], p)) << out.label << " HS(" << summary.time_s[t] << " s) p = " << p;
+      }
     }
     // Reduction moments: computed as 1 − (moments of HS(T)); a direct sum agrees to rounding.
     double sum = 0.0;

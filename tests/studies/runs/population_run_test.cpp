@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
@@ -45,9 +47,13 @@ TEST(PopulationRun, FixedResistanceGivesAnalyticStrengthPercentiles) {
     const double expected_hs = std::exp(-f * t / (60 * m));
     const double dz = 4 * std::sqrt(p * (1 - p) / kWorkers) / boost::math::pdf(standard, z);
     const double f_hi = 0.3047 / (1 + (z + dz) * 0.2311);
-    EXPECT_NEAR(shoulder.normalized_strength.back()[i], expected_hs,
-                std::exp(-f_hi * t / (60 * m)) - expected_hs + 1e-12)
-        << "p = " << p;
+    // A percentile among the workers exhausted by 180 s reads "exhausted" (NaN), never a strength.
+    if (std::isnan(shoulder.normalized_strength.back()[i]))
+      EXPECT_LE(p, shoulder.fraction_exhausted.back() + 1e-4) << "p = " << p;
+    else
+      EXPECT_NEAR(shoulder.normalized_strength.back()[i], expected_hs,
+                  std::exp(-f_hi * t / (60 * m)) - expected_hs + 1e-12)
+          << "p = " << p;
     // MET also increases with strength.
     const double expected_met = -m * std::log(f) / f * 60.0;
     EXPECT_NEAR(shoulder.met_s.percentiles[i], expected_met, 0.01 * expected_met + 1e-9) << "p = " << p;
@@ -88,7 +94,12 @@ TEST(PopulationRun, BitwiseIdenticalForAnyThreadCount) {
       EXPECT_EQ(one.joints[j].met_s.sd, other->joints[j].met_s.sd);
       EXPECT_EQ(one.joints[j].reduction_at_end.mean, other->joints[j].reduction_at_end.mean);
       EXPECT_EQ(one.joints[j].met_s.percentiles, other->joints[j].met_s.percentiles);
-      EXPECT_EQ(one.joints[j].normalized_strength, other->joints[j].normalized_strength);
+      // Bitwise, NaN ("exhausted") included.
+      const auto& a = one.joints[j].normalized_strength;
+      const auto& b = other->joints[j].normalized_strength;
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t t = 0; t < a.size(); ++t)
+        EXPECT_EQ(std::memcmp(a[t].data(), b[t].data(), sizeof(a[t])), 0) << "t " << t;
       EXPECT_EQ(one.joints[j].not_sustaining, other->joints[j].not_sustaining);
     }
   }

@@ -9,6 +9,7 @@
 
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,7 +58,13 @@ TEST(ScheduledPopulation, IdenticalWorkersReproduceTheMaRecoveryModel) {
   EXPECT_NEAR(endurance_s, 67.11, 0.01);  // by hand: studies/joint_fatigue_evaluator_test.cpp
   for (const JointPopulation& j : s.joints) {
     for (std::size_t t = 0; t < s.time_s.size(); ++t) {
-      for (double v : j.normalized_strength[t]) EXPECT_NEAR(v, capacity[t], 1e-14) << j.label << " t " << t;
+      // Every worker exhausted by t: every percentile reads "exhausted" (NaN), never the model's value.
+      for (double v : j.normalized_strength[t]) {
+        if (endurance_s < s.time_s[t])
+          EXPECT_TRUE(std::isnan(v)) << j.label << " t " << t;
+        else
+          EXPECT_NEAR(v, capacity[t], 1e-14) << j.label << " t " << t;
+      }
       EXPECT_EQ(j.fraction_exhausted[t], endurance_s < s.time_s[t] ? 1.0 : 0.0) << j.label << " t " << t;
     }
     for (double v : j.met_s.percentiles) EXPECT_NEAR(v, endurance_s, 1e-9);
@@ -109,8 +116,19 @@ TEST(ScheduledPopulation, SustainedMaEqualsTheStaticFastPath) {
     EXPECT_NEAR(a.reduction_at_end.sd, b.reduction_at_end.sd, 1e-12) << a.label;
     for (std::size_t i = 0; i < engine::kReportPercentiles.size(); ++i) {
       EXPECT_NEAR(a.reduction_at_end.percentiles[i], b.reduction_at_end.percentiles[i], 1e-12) << a.label;
-      for (std::size_t t = 0; t < fast.time_s.size(); ++t)
-        EXPECT_NEAR(a.normalized_strength[t][i], b.normalized_strength[t][i], 1e-12) << a.label << " t " << t;
+      // The same cells are "exhausted"; elsewhere the general path ranks the non-exhausted workers only, the
+      // closed form every worker's exp(−rate·t) (population_run.cpp, apply_exhausted_rule), so the general
+      // path's value is at most the closed form's, and equal at the top.
+      for (std::size_t t = 0; t < fast.time_s.size(); ++t) {
+        const double fast_hs = a.normalized_strength[t][i];
+        const double general_hs = b.normalized_strength[t][i];
+        EXPECT_EQ(std::isnan(fast_hs), std::isnan(general_hs)) << a.label << " t " << t;
+        if (std::isnan(fast_hs)) continue;
+        EXPECT_LE(general_hs, fast_hs + 1e-12) << a.label << " t " << t;
+        if (i + 1 == engine::kReportPercentiles.size()) {
+          EXPECT_NEAR(general_hs, fast_hs, 1e-12) << a.label;
+        }
+      }
       // METs beyond the horizon are "never exhausted" on the general path.
       if (a.met_s.percentiles[i] < horizon_s) {
         EXPECT_NEAR(a.met_s.percentiles[i], b.met_s.percentiles[i], 1e-9 * a.met_s.percentiles[i]) << a.label;
@@ -171,7 +189,10 @@ TEST(ScheduledPopulation, SameResultForAnyThreadCount) {
     EXPECT_EQ(a.met_s.percentiles, b.met_s.percentiles);
     EXPECT_EQ(a.reduction_at_end.mean, b.reduction_at_end.mean);
     EXPECT_EQ(a.reduction_at_end.percentiles, b.reduction_at_end.percentiles);
-    EXPECT_EQ(a.normalized_strength, b.normalized_strength);
+    for (std::size_t t = 0; t < a.normalized_strength.size(); ++t)  // bitwise, NaN included
+      EXPECT_EQ(std::memcmp(a.normalized_strength[t].data(), b.normalized_strength[t].data(),
+                            sizeof(a.normalized_strength[t])),
+                0);
     EXPECT_EQ(a.fraction_exhausted, b.fraction_exhausted);
   }
 }

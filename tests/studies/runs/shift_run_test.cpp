@@ -1,8 +1,8 @@
 // The population over a task of phases (studies/runs/shift_run.hpp) against independent routes: the
 // drilling work–rest study (a held posture under task.schedule, through the load-history path of
-// studies/runs/population_run.hpp) written as phases gives the same endurance percentiles and fractions
-// exhausted; the exhausted rule of shift_summary.hpp counted by hand from the fractions; the streaming
-// sketch against the exact quantiles; bitwise the same summary for 1 and 2 threads.
+// studies/runs/population_run.hpp) written as phases gives the same endurance percentiles, fractions
+// exhausted and HS(t) bands; the exhausted rule of shift_summary.hpp counted by hand from the fractions; the
+// streaming sketch against the exact quantiles; bitwise the same summary for 1 and 2 threads.
 #include "studies/runs/shift_run.hpp"
 
 #include <gtest/gtest.h>
@@ -87,8 +87,15 @@ TEST(ShiftRun, DrillingAsPhasesMatchesTheLoadHistoryPath) {
     const JointPopulation& h = held.population.joints[j];
     const ShiftJoint& p = s.joints[j];
     EXPECT_EQ(p.exhausted, h.not_sustaining) << p.label;
-    for (std::size_t t = 0; t < s.time_s.size(); ++t)
+    for (std::size_t t = 0; t < s.time_s.size(); ++t) {
       EXPECT_DOUBLE_EQ(p.fraction_exhausted[t], h.fraction_exhausted[t]) << p.label << " t=" << s.time_s[t];
+      // Both apply the exhausted rule to the non-exhausted workers' HS: the same bands.
+      for (std::size_t i = 0; i < p.capacity[t].size(); ++i) {
+        const double a = p.capacity[t][i];
+        const double b = h.normalized_strength[t][i];
+        EXPECT_TRUE((std::isnan(a) && std::isnan(b)) || std::abs(a - b) <= 1e-9) << p.label << t << i;
+      }
+    }
     // The load-history MET is evaluated beyond T; within the task both are the same endurance.
     for (std::size_t i = 0; i < p.endurance_s.size(); ++i) {
       if (h.met_s.percentiles[i] < s.duration_s && std::isfinite(p.endurance_s[i]))
