@@ -19,7 +19,7 @@ std::vector<TableFile> render_table_files(const studies::RunResult& result, Tabl
   const Table at_risk = at_risk_table(result.population, result.study.task.duration_s);
   tables.push_back(&study);
   tables.push_back(&models);
-  tables.push_back(&at_risk);
+  if (!result.shift) tables.push_back(&at_risk);  // a task of phases: its shift.summary table says it
   const TableDocument doc = run_document(result);
   for (const TableSection& section : doc.sections)
     for (const Table& table : section.tables) tables.push_back(&table);
