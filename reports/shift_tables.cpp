@@ -68,7 +68,9 @@ Table end_table(const ShiftSummary& shift) {
            {"exhausted", "fraction_exhausted"},
            {"mean time to exhaustion of the exhausted [s]", "endurance_mean_s"},
            {"mean HS(T)/HS_max of the others", "capacity_at_end_mean"},
-           {"min HS(T)/HS_max of the others", "capacity_at_end_min"}},
+           {"min HS(T)/HS_max of the others", "capacity_at_end_min"},
+           {"min capable over the cycle", "min_fraction_capable"},
+           {"at [s] in the cycle", "min_capable_at_s"}},
           {},
           {}};
   for (const ShiftJoint& j : shift.joints) {
@@ -78,7 +80,9 @@ Table end_table(const ShiftSummary& shift) {
                percent_cell(static_cast<double>(j.exhausted) / static_cast<double>(shift.workers)),
                any_exhausted ? seconds_cell(j.endurance_of_exhausted.mean) : Cell::missing("none"),
                any_left ? percent_cell(j.capacity_at_end.mean) : Cell::missing("none"),
-               any_left ? percent_cell(j.capacity_at_end.min) : Cell::missing("none")});
+               any_left ? percent_cell(j.capacity_at_end.min) : Cell::missing("none"),
+               j.min_fraction_capable ? percent_cell(*j.min_fraction_capable) : Cell::missing("calibrated"),
+               j.min_fraction_capable ? seconds_cell(j.min_capable_at_s) : Cell::missing("")});
   }
   return t;
 }
@@ -138,7 +142,9 @@ TableDocument shift_document(const RunResult& result) {
   TableSection exhaustion{"Exhaustion", {}, {}};
   exhaustion.notes.push_back(
       "Time to exhaustion (the first time HS(t)/HS_max falls to the relative load) and the 1-based cycle it "
-      "happens in, per percentile of all workers; ∞: not exhausted within the task.");
+      "happens in, per percentile of all workers; ∞: not exhausted within the task. Min capable: for a "
+      "published strength, the smallest share of the workers whose strength exceeds the torque of a loaded "
+      "step of the cycle (3DSSPP's percent capable), and when in the cycle.");
   exhaustion.tables.push_back(exhaustion_table(shift));
   exhaustion.tables.push_back(end_table(shift));
   doc.sections.push_back(std::move(exhaustion));

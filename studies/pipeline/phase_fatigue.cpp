@@ -232,7 +232,8 @@ ShiftOutcome PhaseFatigueEvaluator::finish(std::size_t j, const TorqueCoefficien
 
 void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                                            std::span<CycleProbe> probes, std::span<double> capacity_out,
-                                           std::span<ShiftOutcome> out) const noexcept {
+                                           std::span<ShiftOutcome> out,
+                                           std::span<std::uint64_t> capable_per_step) const noexcept {
   constexpr std::size_t L = kWorkerBatch;
   const ReportedJoint& joint = model_->strengths().joints()[j];
   const std::size_t probe_count = probe_offset_s_.size();
@@ -312,6 +313,15 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
           ainv[l] *= exp_polynomial(x);
           const double scaled = f * ainv[l];
           run_max[l] = scaled > run_max[l] ? scaled : run_max[l];
+        }
+        if (!capable_per_step.empty()) {
+          std::uint64_t capable = 0;
+          for (std::size_t l = 0; l < lanes; ++l) {
+            const double tau = c[0] * body[0][l] + c[1] * body[1][l] + c[2] * body[2][l] + c[3] * body[3][l] +
+                               c[4] * body[4][l] + c[5] * body[5][l];
+            capable += strong[l] && std::abs(tau) * inv_strength[l] < 1.0 ? 1U : 0U;
+          }
+          capable_per_step[step] += capable;
         }
       }
       s = next;

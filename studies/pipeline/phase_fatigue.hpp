@@ -69,10 +69,13 @@ class PhaseFatigueEvaluator {
   // The eight workers of `batch` at once (the first `lanes` of them reported), bitwise as evaluate() gives
   // each: every step's coefficients are read once per batch rather than once per worker, and the lanes'
   // computations interleave. probes: kWorkerBatch × probe_count(), capacity_out kWorkerBatch × time_count()
-  // (lane-major), out kWorkerBatch. Allocation-free.
+  // (lane-major), out kWorkerBatch. Allocation-free. `capable_per_step` (size PhaseTaskModel::step_count(),
+  // or empty for none): adds, per loaded step, how many of the `lanes` workers are capable of it (f < 1:
+  // strength above the torque, as 3DSSPP's percent capable, studies/runs/percent_capable.hpp).
   void evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                       std::span<CycleProbe> probes, std::span<double> capacity_out,
-                      std::span<ShiftOutcome> out) const noexcept;
+                      std::span<ShiftOutcome> out,
+                      std::span<std::uint64_t> capable_per_step = {}) const noexcept;
 
  private:
   // One pass over the cycle: its map and critical capacity, and the probes.

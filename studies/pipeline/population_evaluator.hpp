@@ -67,8 +67,9 @@ class PopulationEvaluator {
   // Phases, eight workers at a time (PhaseFatigueEvaluator::evaluate_batch). Allocation-free.
   void evaluate_shift_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                             std::span<CycleProbe> probes, std::span<double> capacity_out,
-                            std::span<ShiftOutcome> out) const noexcept {
-    phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out);
+                            std::span<ShiftOutcome> out,
+                            std::span<std::uint64_t> capable_per_step = {}) const noexcept {
+    phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step);
   }
 
   // Closed form: joint j's endurance and decay rate for the eight workers of `batch`. Allocation-free.

@@ -52,8 +52,12 @@ struct ShiftTally {
   std::vector<JointTally> joints;       // met_s: endurance of the exhausted; end_outcome: capacity at end
   std::vector<ShiftSketches> sketches;  // empty in exact mode
   std::uint64_t meeting_target = 0;
+  // Per joint with a published strength, per step: the workers capable of it (empty otherwise).
+  std::vector<std::vector<std::uint64_t>> capable;
   void merge(const ShiftTally& other) {
     meeting_target += other.meeting_target;
+    for (std::size_t j = 0; j < capable.size(); ++j)
+      for (std::size_t s = 0; s < capable[j].size(); ++s) capable[j][s] += other.capable[j][s];
     for (std::size_t j = 0; j < joints.size(); ++j) joints[j].merge(other.joints[j]);
     for (std::size_t j = 0; j < sketches.size(); ++j) sketches[j].merge(other.sketches[j]);
   }
@@ -103,6 +107,9 @@ class ShiftRun {
   [[nodiscard]] ShiftTally make_tally() const {
     ShiftTally tally;
     tally.joints.assign(evaluator_.joint_count(), JointTally(times_.size()));
+    tally.capable.resize(evaluator_.joint_count());
+    for (std::size_t j = 0; j < evaluator_.joint_count(); ++j)
+      if (evaluator_.model().joints()[j].published) tally.capable[j].assign(phases_.model().step_count(), 0);
     if (!exact_)
       for (std::size_t j = 0; j < evaluator_.joint_count(); ++j)
         tally.sketches.emplace_back(times_.size(), options_.block_size);
@@ -127,7 +134,7 @@ class ShiftRun {
       std::array<bool, kWorkerBatch> meets;
       meets.fill(true);
       for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
-        evaluator_.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes);
+        evaluator_.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes, tally.capable[j]);
         JointTally& t = tally.joints[j];
         for (std::size_t l = 0; l < lanes; ++l) {
           const ShiftOutcome& out = outcomes[l];
@@ -198,6 +205,20 @@ class ShiftRun {
       out.exhausted = tally.not_sustaining;
       out.endurance_of_exhausted = moments_summary(tally.met_s);
       out.capacity_at_end = moments_summary(tally.end_outcome);
+      if (!total.capable[j].empty()) {
+        // The loaded steps only (a rest or unloaded step is capable by everyone); 1 if none is loaded.
+        std::uint64_t least = workers_;
+        const PhaseTaskModel& model = phases_.model();
+        for (const CycleSegment& segment : model.segments(j)) {
+          if (segment.rest) continue;
+          for (std::size_t s = segment.first_step; s < segment.end_step; ++s)
+            if (total.capable[j][s] < least) {
+              least = total.capable[j][s];
+              out.min_capable_at_s = model.step_start_s()[s];
+            }
+        }
+        out.min_fraction_capable = static_cast<double>(least) / static_cast<double>(workers_);
+      }
       for (std::uint64_t count : tally.exhausted)
         out.fraction_exhausted.push_back(static_cast<double>(count) / static_cast<double>(workers_));
       for (std::size_t t = 0; t < times_.size(); ++t) {

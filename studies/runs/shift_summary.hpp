@@ -25,6 +25,11 @@ struct ShiftJoint {
   std::uint64_t exhausted = 0;                 // within the task
   DistributionSummary endurance_of_exhausted;  // moments over the exhausted workers
   DistributionSummary capacity_at_end;         // moments over the workers not exhausted at the end
+  // A published strength (harbo_2012): the smallest share of the workers capable of a loaded step (strength
+  // above the step's torque, studies/runs/percent_capable.hpp) over the cycle, and when in the cycle (s).
+  // Absent for a calibrated strength (set from the task, not measured).
+  std::optional<double> min_fraction_capable;
+  double min_capable_at_s = 0.0;
 };
 
 // The smallest rest appended to every cycle that meets the study's work_rest_target, by bisection.

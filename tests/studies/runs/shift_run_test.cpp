@@ -11,10 +11,12 @@
 #include <string>
 
 #include "engine/type7_quantiles.hpp"
+#include "models/joint_strength.hpp"
 #include "studies/input/reporting_times.hpp"
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
+#include "studies/pipeline/worker_sampler.hpp"
 #include "studies/runs/run_study.hpp"
 #include "studies/runs/work_rest_search.hpp"
 
@@ -196,6 +198,58 @@ TEST(ShiftRun, WorkRestAnswer) {
   EXPECT_GE(share(w.rest_s), 0.80);
   EXPECT_LT(share(w.rest_s - w.tolerance_s), 0.80);
   EXPECT_NEAR(w.cycles_per_hour, 3600.0 / (40.0 + w.rest_s), 1e-9);
+}
+
+// Percent capable over the cycle (harbo_2012 shoulder abduction, posture-independent): the smallest share
+// with strength above a loaded step's torque, counted here worker by worker from the same draws.
+TEST(ShiftRun, MinimumPercentCapableCountedWorkerByWorker) {
+  const std::string text = R"(name: capable
+task:
+  reporting_interval_s: 10
+  phases:
+    - hold: {duration_s: 10, state: {posture_deg: {right_shoulder_abduction: 90}, loads: [{point: right_hand, force_n: [0, 0, -60]}]}}
+    - rest: {duration_s: 5}
+    - hold: {duration_s: 10, state: {posture_deg: {right_shoulder_abduction: 45}, loads: [{point: right_hand, force_n: [0, 0, -30]}]}}
+  cycle: {repeat: 3}
+population:
+  female_fraction: 0.5
+  age_years: {male: {min: 20, max: 60}, female: {min: 20, max: 60}}
+  reference_body: {stature_m: 1.759, mass_kg: 78.9}
+  male: {set: 3dsspp_2016, stature_mass_correlation: 0.5}
+  female: {set: 3dsspp_2016, stature_mass_correlation: 0.5}
+joints:
+  - label: shoulder
+    joint: right_shoulder_abduction
+    muscle_group: shoulder
+    strength: {model: harbo_2012, action: shoulder_abduction}
+workers: 5003
+seed: 3
+)";
+  const Study study = parse_study(text, "capable.yaml");
+  const ShiftSummary s = run_shift_study(study, study.workers, quiet(2));
+  ASSERT_TRUE(s.joints[0].min_fraction_capable);
+  const PhaseTaskModel model(study);
+  const WorkerSampler sampler(study, model.strengths());
+  const ReportedJoint& joint = model.strengths().joints()[0];
+  std::vector<std::uint64_t> capable(model.step_count(), 0);
+  WorkerDraws w;
+  for (std::uint64_t i = 0; i < study.workers; ++i) {
+    sampler.draw(i, w);
+    const double strength = models::strength_at_percentile(
+        joint.worker_strength(w.sex, w.age_years, w.stature_m, w.mass_kg), w.strength_z[joint.action_slot]);
+    const TorqueCoefficients body = body_factors(w.stature_m, w.mass_kg);
+    for (std::size_t k = 0; k < model.step_count(); ++k) {
+      double tau = 0.0;
+      for (std::size_t c = 0; c < 6; ++c) tau += model.coefficients(0)[k][c] * body[c];
+      capable[k] += strength > 0.0 && std::abs(tau) / strength < 1.0 ? 1U : 0U;
+    }
+  }
+  // Steps 0 (60 N at 90°) and 2 (30 N at 45°); step 1 is the rest.
+  const std::uint64_t least = std::min(capable[0], capable[2]);
+  EXPECT_EQ(*s.joints[0].min_fraction_capable, static_cast<double>(least) / 5003.0);
+  EXPECT_EQ(s.joints[0].min_capable_at_s, capable[0] <= capable[2] ? 0.0 : 15.0);
+  EXPECT_LT(least, 5003U);  // the 60 N hold is beyond some workers
+  EXPECT_GT(least, 0U);
 }
 
 }  // namespace
