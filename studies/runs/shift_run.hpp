@@ -24,8 +24,8 @@ ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator&
                                   std::uint64_t workers, const engine::RunOptions& options,
                                   std::uint64_t exact_value_limit = kShiftExactValueLimit);
 
-// The whole run of a study with task.phases: the task model, the evaluator, the population, and the
-// work–rest answer when the study asks for one (studies/runs/work_rest_search.hpp).
+// The whole run of a study with task.phases: the task model, the evaluator and the population (the
+// work–rest search, studies/runs/work_rest_search.hpp, calls it once per rest it tries).
 ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options);
 
 }  // namespace ergopop::studies
