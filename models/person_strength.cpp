@@ -6,6 +6,7 @@
 
 #include "models/anderson_2007_strength.hpp"
 #include "models/harbo_2012_strength.hpp"
+#include "models/single_subject_torque_angle.hpp"
 
 namespace ergopop::models {
 
@@ -74,6 +75,27 @@ std::vector<PersonStrengthRow> person_strengths(const Person& person, const Join
         harbo_2012_predict(e, person.sex, person.age_years, person.stature_m, person.mass_kg);
     row.active_mean_nm = p.mean_nm;
     row.active_sd_nm = p.sd_nm;
+    row.inside_sample =
+        harbo_2012_inside_sample(person.sex, person.age_years, person.stature_m, person.mass_kg);
+    fill_spread(row);
+    rows.push_back(std::move(row));
+  }
+  // The composite, for the actions it covers, at the angle of the posture's right-side joint.
+  for (const HarboEquation& e : harbo_2012_equations()) {
+    const std::string_view joint = harbo_2012_angle_joint(e.action);
+    if (e.mode != HarboTestMode::isometric || joint.empty()) continue;
+    PersonStrengthRow row;
+    row.action = e.action;
+    row.source = PublishedStrengthSource::harbo_2012_angle;
+    row.joint = std::string(joint);
+    const double angle = angle_rad(joint_index(row.joint));
+    row.angle_deg = angle * kDegPerRad;
+    row.condition = "Harbo " + std::string(e.condition) + " x " + std::string(kSingleSubjectShapeLabel) +
+                    " at the posture's angle";
+    const PublishedStrengthParts parts = harbo_2012_angle_law(e.action, person.sex, angle)
+                                             .parts(person.age_years, person.stature_m, person.mass_kg);
+    row.active_mean_nm = parts.active_mean_nm;
+    row.active_sd_nm = parts.active_sd_nm;
     row.inside_sample =
         harbo_2012_inside_sample(person.sex, person.age_years, person.stature_m, person.mass_kg);
     fill_spread(row);

@@ -24,7 +24,8 @@ struct PersonStrengthRow {
   JointAction action = JointAction::shoulder_flexion;
   PublishedStrengthSource source = PublishedStrengthSource::harbo_2012;
   std::string joint;        // the body joint whose angle and rate were used ("" when posture-independent)
-  double angle_deg = 0.0;   // anatomical angle used (anderson_2007), or the source's test angle (harbo_2012)
+  double angle_deg = 0.0;   // anatomical angle used (anderson_2007, harbo_2012_angle), or the source's test
+                            // angle (harbo_2012)
   double rate_deg_s = 0.0;  // anatomical rate used (anderson_2007), or the test speed (harbo_2012 isokinetic)
   std::string condition;    // how the source measured it
   double active_mean_nm = 0.0;
@@ -39,7 +40,8 @@ struct PersonStrengthRow {
 };
 
 // The rows for every action each source covers, Anderson 2007 first (lower limb, at the right hip, knee and
-// ankle angles and rates of `angle_rad` and `rate_rad_s`, anatomical, Table 1 order), then Harbo 2012.
+// ankle angles and rates of `angle_rad` and `rate_rad_s`, anatomical, Table 1 order), then Harbo 2012, then
+// harbo_2012_angle (Harbo's isometric equation times a single-subject shape at the right elbow's angle).
 // Throws std::invalid_argument for a non-positive stature or mass.
 std::vector<PersonStrengthRow> person_strengths(const Person& person, const JointVector& angle_rad,
                                                 const JointVector& rate_rad_s);

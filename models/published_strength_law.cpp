@@ -1,22 +1,34 @@
 #include "models/published_strength_law.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "models/harbo_2012_strength.hpp"
+#include "models/single_subject_torque_angle.hpp"
 
 namespace ergopop::models {
 
 std::string_view to_string(PublishedStrengthSource source) {
-  return source == PublishedStrengthSource::anderson_2007 ? "anderson_2007" : "harbo_2012";
+  switch (source) {
+    case PublishedStrengthSource::anderson_2007:
+      return "anderson_2007";
+    case PublishedStrengthSource::harbo_2012:
+      return "harbo_2012";
+    case PublishedStrengthSource::harbo_2012_angle:
+      return "harbo_2012_angle";
+  }
+  return "harbo_2012";
 }
 
 PublishedStrengthSource parse_published_strength_source(std::string_view name) {
   if (name == "anderson_2007") return PublishedStrengthSource::anderson_2007;
   if (name == "harbo_2012") return PublishedStrengthSource::harbo_2012;
+  if (name == "harbo_2012_angle") return PublishedStrengthSource::harbo_2012_angle;
   throw std::invalid_argument("unknown published strength model '" + std::string(name) +
-                              "': expected anderson_2007 or harbo_2012");
+                              "': expected anderson_2007, harbo_2012 or harbo_2012_angle");
 }
 
 double action_direction(JointAction action) {
@@ -105,15 +117,57 @@ PublishedStrengthLaw harbo_2012_law(JointAction action, Sex sex) {
   return law;
 }
 
+PublishedStrengthLaw harbo_2012_angle_law(JointAction action, Sex sex, double angle_rad) {
+  const std::optional<HarboEquation> equation = harbo_2012_equation_for(action);
+  const std::optional<TorqueAngleShape> shape = single_subject_shape_for(action);
+  // The shape is normalised at Harbo's test angle, so the equation must be an isometric one at a stated
+  // angle: an isokinetic peak over a range of motion has no single angle to normalise at.
+  if (!equation || equation->mode != HarboTestMode::isometric || !shape)
+    throw std::invalid_argument(
+        "strength model harbo_2012_angle has no data for '" + std::string(to_string(action)) +
+        "': it needs an isometric Harbo 2012 equation at a stated angle and a single-subject torque-angle "
+        "shape, which only elbow_flexion has (shoulder abduction/adduction: no shape in the source; elbow "
+        "and wrist extension: isokinetic only; wrist: the body model has no wrist joint)");
+  PublishedStrengthLaw law = harbo_2012_law(action, sex);
+  law.source = PublishedStrengthSource::harbo_2012_angle;
+  constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+  law.shape_factor = normalised_torque_angle_factor(*shape, angle_rad, equation->test_angle_deg * kRadPerDeg);
+  law.constant_nm *= law.shape_factor;
+  law.per_year_nm *= law.shape_factor;
+  law.per_m_nm *= law.shape_factor;
+  law.per_kg_nm *= law.shape_factor;
+  law.sd_constant_nm *= law.shape_factor;
+  return law;
+}
+
+std::string_view harbo_2012_angle_joint(JointAction action) {
+  const std::optional<TorqueAngleShape> shape = single_subject_shape_for(action);
+  return shape ? shape->body_joint : std::string_view{};
+}
+
 PublishedStrengthLaw published_strength_law(PublishedStrengthSource source, JointAction action, Sex sex,
                                             double angle_rad, double rate_rad_s) {
-  return source == PublishedStrengthSource::anderson_2007
-             ? anderson_2007_law(action, sex, angle_rad, rate_rad_s)
-             : harbo_2012_law(action, sex);
+  switch (source) {
+    case PublishedStrengthSource::anderson_2007:
+      return anderson_2007_law(action, sex, angle_rad, rate_rad_s);
+    case PublishedStrengthSource::harbo_2012_angle:
+      return harbo_2012_angle_law(action, sex, angle_rad);
+    case PublishedStrengthSource::harbo_2012:
+      break;
+  }
+  return harbo_2012_law(action, sex);
 }
 
 std::string_view published_strength_provenance(PublishedStrengthSource source) {
-  return source == PublishedStrengthSource::anderson_2007 ? kAnderson2007Citation : kHarbo2012Citation;
+  switch (source) {
+    case PublishedStrengthSource::anderson_2007:
+      return kAnderson2007Citation;
+    case PublishedStrengthSource::harbo_2012_angle:
+      return kHarbo2012AngleCitation;
+    case PublishedStrengthSource::harbo_2012:
+      break;
+  }
+  return kHarbo2012Citation;
 }
 
 }  // namespace ergopop::models

@@ -10,6 +10,10 @@
 // Anderson 2007 (models/anderson_2007_strength.hpp) fills the product term: the level c1 (mean and SD)
 // interpolated in age, times g·angle factor·velocity factor of the age group nearest the worker, plus that
 // group's passive torque (reported apart, as the active and passive parts).
+// harbo_2012_angle (the composite) fills the linear terms and sd_constant with Harbo's, each multiplied by a
+// single-subject torque–angle shape s(θ) normalised to 1 at Harbo's test angle
+// (models/single_subject_torque_angle.hpp): the population level and spread are Harbo's, only the angle
+// dependence is one subject's.
 #include <array>
 #include <string_view>
 
@@ -19,9 +23,14 @@
 
 namespace ergopop::models {
 
-enum class PublishedStrengthSource { anderson_2007, harbo_2012 };
+enum class PublishedStrengthSource { anderson_2007, harbo_2012, harbo_2012_angle };
 
-// "anderson_2007" or "harbo_2012", the names study files use.
+inline constexpr std::string_view kHarbo2012AngleCitation =
+    "Harbo, Brincks & Andersen 2012 isometric regression (level and residual SD) x single-subject shape "
+    "(Jackson 2010 / Kentel 2011): one person's torque-angle curve, read in RBDL "
+    "addons/muscle/Millard2016TorqueMuscle.cc (GymnastWholeBody), normalised to 1 at Harbo's test angle";
+
+// "anderson_2007", "harbo_2012" or "harbo_2012_angle", the names study files use.
 std::string_view to_string(PublishedStrengthSource source);
 
 struct PublishedStrengthParts {
@@ -39,6 +48,8 @@ struct PublishedStrengthLaw {
   double per_m_nm = 0.0;
   double per_kg_nm = 0.0;
   double sd_constant_nm = 0.0;
+  // harbo_2012_angle: the shape factor s(θ) the linear terms and SD above were multiplied by (1 otherwise).
+  double shape_factor = 1.0;
   // Product term (Anderson 2007), per age group: g·angle factor·velocity factor (m/s², times c1·H·M gives
   // N·m) and the passive torque (N·m); the level c1 at the groups' mid-ages.
   bool has_level = false;
@@ -65,11 +76,20 @@ PublishedStrengthLaw anderson_2007_law(JointAction action, Sex sex, double angle
 // std::invalid_argument for an action the article did not test.
 PublishedStrengthLaw harbo_2012_law(JointAction action, Sex sex);
 
+// Harbo 2012's isometric equation for `action` times the single-subject shape s(θ) at the anatomical angle
+// (rad) of the joint the action moves, s(Harbo's test angle) = 1. Throws std::invalid_argument for an action
+// without an isometric Harbo equation at a stated angle or without a shape (only elbow flexion has both).
+PublishedStrengthLaw harbo_2012_angle_law(JointAction action, Sex sex, double angle_rad);
+
+// The body joint (right side) whose anatomical angle harbo_2012_angle evaluates the shape at, e.g.
+// "right_elbow_flexion"; "" for an action the composite does not cover.
+std::string_view harbo_2012_angle_joint(JointAction action);
+
 // The law of `source` for `action`, as above.
 PublishedStrengthLaw published_strength_law(PublishedStrengthSource source, JointAction action, Sex sex,
                                             double angle_rad, double rate_rad_s);
 
-// Parses "anderson_2007" or "harbo_2012"; throws std::invalid_argument otherwise.
+// Parses "anderson_2007", "harbo_2012" or "harbo_2012_angle"; throws std::invalid_argument otherwise.
 PublishedStrengthSource parse_published_strength_source(std::string_view name);
 
 // +1 when positive anatomical angles are the action's own direction (flexion, dorsiflexion, abduction),

@@ -1,5 +1,6 @@
 #include "reports/study_provenance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -155,6 +156,14 @@ std::vector<std::string> run_assumptions(const Study& s) {
   if (s.population.female_fraction > 0.0)
     out.emplace_back(
         "Women's strength is a per-action fraction of men's (`female_ratio`, from the study file).");
+  if (std::any_of(s.joints.begin(), s.joints.end(),
+                  [](const OutcomeJointSpec& j) { return j.strength.model == "harbo_2012_angle"; }))
+    out.emplace_back(
+        "harbo_2012_angle strengths are Harbo 2012's population level and residual SD times a single-subject "
+        "shape (Jackson 2010 / Kentel 2011): one person's torque-angle curve, normalised to 1 at Harbo's "
+        "test "
+        "angle (`models/single_subject_torque_angle.hpp`); how strength varies with angle across the "
+        "population is not known.");
   if (s.population.strength_correlation.empty())
     out.emplace_back("The strengths of different joint actions of one worker are independent.");
   if (needs_general_fatigue_path(s))

@@ -27,7 +27,7 @@ AgeRange parse_range(const YamlInput& in, const YAML::Node& node, const std::str
 }  // namespace
 
 bool is_published_strength_model(const std::string& model) {
-  return model == "anderson_2007" || model == "harbo_2012";
+  return model == "anderson_2007" || model == "harbo_2012" || model == "harbo_2012_angle";
 }
 
 StrengthSpec parse_published_strength(const YamlInput& in, const YAML::Node& node, const std::string& model) {

@@ -27,8 +27,9 @@ struct FatigueResistanceLaw {
 // variation `cv` (the paper's drilling table implies both, see models/drilling_calibration.hpp).
 // "anderson_2007", "harbo_2012": a published population strength (models/published_strength_law.hpp) that
 // depends on the worker's sex, age, stature and mass and, for anderson_2007, on the joint's angle and rate
-// in the task posture; relative_load_at_mean, cv and female_ratio are then unused.
-// "chaffin_1999" (the paper's source) is rejected: its coefficients could not be confirmed.
+// in the task posture; "harbo_2012_angle": harbo_2012 times a single-subject torque-angle shape at the
+// joint's angle, 1 at Harbo's test angle (elbow flexion only); relative_load_at_mean, cv and female_ratio are
+// then unused. "chaffin_1999" (the paper's source) is rejected: its coefficients could not be confirmed.
 struct StrengthSpec {
   std::string model;
   std::string action;

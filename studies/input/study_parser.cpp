@@ -176,11 +176,11 @@ StrengthSpec parse_strength(const YamlInput& in, const YAML::Node& node, bool ha
     in.fail(
         node["model"],
         "strength model 'chaffin_1999' is not available: the coefficients of Chaffin, Andersson & Martin's "
-        "equations could not be confirmed in any readable source; expected calibrated, anderson_2007 or "
-        "harbo_2012");
+        "equations could not be confirmed in any readable source; expected calibrated, anderson_2007, "
+        "harbo_2012 or harbo_2012_angle");
   if (s.model != "calibrated")
-    in.fail(node["model"],
-            "unknown strength model '" + s.model + "'; expected calibrated, anderson_2007 or harbo_2012");
+    in.fail(node["model"], "unknown strength model '" + s.model +
+                               "'; expected calibrated, anderson_2007, harbo_2012 or harbo_2012_angle");
   s.relative_load_at_mean =
       in.number_in(in.required(node, "relative_load_at_mean"), "relative_load_at_mean", 1e-6, 1.0);
   s.cv = in.number_in(in.required(node, "cv"), "cv", 0.0, 0.5);

@@ -27,7 +27,8 @@ std::size_t slot_of(std::vector<T>& values, T value) {
 
 // The joint of the body whose angle an action's published strength depends on: an action of the hip, knee
 // or ankle must be reported at that joint's flexion (dorsiflexion) axis, whose anatomical angle is the
-// source's angle (models/anderson_2007_strength.hpp, "Angle zero and sign").
+// source's angle (models/anderson_2007_strength.hpp, "Angle zero and sign"); the elbow's at its flexion
+// axis (models/single_subject_torque_angle.hpp, "Angle zero and sign").
 std::string_view joint_axis_of(models::JointAction action) {
   switch (action) {
     case models::JointAction::hip_flexion:
@@ -39,6 +40,9 @@ std::string_view joint_axis_of(models::JointAction action) {
     case models::JointAction::ankle_dorsiflexion:
     case models::JointAction::ankle_plantarflexion:
       return "ankle_dorsiflexion";
+    case models::JointAction::elbow_flexion:
+    case models::JointAction::elbow_extension:
+      return "elbow_flexion";
     default:
       return "";
   }
@@ -48,13 +52,15 @@ void set_published_strength(const Study& study, const OutcomeJointSpec& spec, mo
                             ReportedJoint& joint) {
   const models::PublishedStrengthSource source = models::parse_published_strength_source(spec.strength.model);
   const std::string_view axis = joint_axis_of(action);
-  if (source == models::PublishedStrengthSource::anderson_2007 &&
+  const bool angle_dependent = source == models::PublishedStrengthSource::anderson_2007 ||
+                               source == models::PublishedStrengthSource::harbo_2012_angle;
+  if (angle_dependent &&
       (spec.joint_name.size() < axis.size() ||
        spec.joint_name.compare(spec.joint_name.size() - axis.size(), axis.size(), axis) != 0))
     throw InputError(spec.source_location + ": joint '" + spec.label + "': strength " +
-                     std::string(models::to_string(action)) + " (anderson_2007) depends on the " +
-                     std::string(axis) + " angle, so it must be reported at a *_" + std::string(axis) +
-                     " joint, not '" + spec.joint_name + "'");
+                     std::string(models::to_string(action)) + " (" + std::string(models::to_string(source)) +
+                     ") depends on the " + std::string(axis) + " angle, so it must be reported at a *_" +
+                     std::string(axis) + " joint, not '" + spec.joint_name + "'");
   const double angle_rad = study.task.state.angle_rad(joint.joint);
   const double rate_rad_s = study.task.state.velocity_rad_s(joint.joint);
   joint.published = true;

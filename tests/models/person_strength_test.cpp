@@ -17,7 +17,7 @@ TEST(PersonStrength, RowsForEveryActionOfBothSources) {
   JointVector angle = JointVector::Zero();
   angle(joint_index("right_knee_flexion")) = 70.0 * std::numbers::pi / 180.0;
   const std::vector<PersonStrengthRow> rows = person_strengths(p, angle, JointVector::Zero());
-  ASSERT_EQ(rows.size(), 6U + 18U);
+  ASSERT_EQ(rows.size(), 6U + 18U + 1U);  // Anderson, Harbo, the harbo_2012_angle elbow flexion
   const PersonStrengthRow& knee = rows[2];
   EXPECT_EQ(knee.action, JointAction::knee_extension);
   EXPECT_EQ(knee.joint, "right_knee_flexion");
@@ -40,6 +40,16 @@ TEST(PersonStrength, RowsForEveryActionOfBothSources) {
     EXPECT_EQ(r.passive_nm, 0.0);
   }
   EXPECT_TRUE(found);
+  // The composite at the posture's right elbow, here 0° (arm straight): Harbo's isometric elbow flexion for
+  // this woman, 6.9 − 0.13·50 + 9·1.65 + 0.18·62 = 26.41 N·m, SD 4.99, times s(0°) =
+  // exp(−(0.33² − 1.240796²)/(2·3.62155²)) = exp(0.054541) = 1.056056 (θ* = 0.33, σ = 3.62155 rad, RBDL).
+  const PersonStrengthRow& composite = rows.back();
+  EXPECT_EQ(composite.source, PublishedStrengthSource::harbo_2012_angle);
+  EXPECT_EQ(composite.action, JointAction::elbow_flexion);
+  EXPECT_EQ(composite.joint, "right_elbow_flexion");
+  EXPECT_EQ(composite.angle_deg, 0.0);
+  EXPECT_NEAR(composite.mean_nm, 26.41 * 1.056056, 1e-4);
+  EXPECT_NEAR(composite.sd_nm, 4.99 * 1.056056, 1e-4);
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <stdexcept>
+#include <string_view>
 
 #include "models/harbo_2012_strength.hpp"
 
@@ -61,6 +63,48 @@ TEST(PublishedStrengthLaw, NamesAndUnknownActions) {
   EXPECT_THROW(harbo_2012_law(JointAction::shoulder_flexion, Sex::male), std::invalid_argument);
   EXPECT_EQ(action_direction(JointAction::knee_extension), -1.0);
   EXPECT_EQ(action_direction(JointAction::ankle_dorsiflexion), 1.0);
+}
+
+TEST(PublishedStrengthLaw, Harbo2012AngleEqualsHarbo2012AtHarbosTestAngle) {
+  // Elbow flexion, Harbo's isometric test at 90° of elbow flexion: s(90°) = 1, the composite is the plain
+  // regression for every body.
+  const double harbo_rad = 90.0 * std::numbers::pi / 180.0;
+  for (Sex sex : {Sex::male, Sex::female}) {
+    const PublishedStrengthLaw plain = harbo_2012_law(JointAction::elbow_flexion, sex);
+    const PublishedStrengthLaw composite = harbo_2012_angle_law(JointAction::elbow_flexion, sex, harbo_rad);
+    EXPECT_EQ(composite.source, PublishedStrengthSource::harbo_2012_angle);
+    for (double age : {20.0, 42.5, 65.0}) {
+      const StrengthEstimate a = plain.at(age, 1.76, 79.0);
+      const StrengthEstimate b = composite.at(age, 1.76, 79.0);
+      EXPECT_NEAR(b.mean_nm, a.mean_nm, 1e-12);
+      EXPECT_NEAR(b.sd_nm, a.sd_nm, 1e-12);
+    }
+  }
+}
+
+TEST(PublishedStrengthLaw, Harbo2012AngleScalesLevelAndSpreadByTheShape) {
+  // A man of 40 years, 1.80 m, 80 kg, elbow flexion (Harbo Table 1): −23.8 − 0.13·40 + 22·1.80 + 0.51·80
+  // = 51.4 N·m, residual SD 12.3 N·m; at 45° the shape is 1.052098 (by hand,
+  // tests/models/single_subject_torque_angle_test.cpp): 54.0778 N·m, SD 12.9408 N·m.
+  const PublishedStrengthLaw law =
+      harbo_2012_angle_law(JointAction::elbow_flexion, Sex::male, 45.0 * std::numbers::pi / 180.0);
+  const StrengthEstimate s = law.at(40, 1.80, 80);
+  EXPECT_NEAR(law.shape_factor, 1.052098, 2e-6);
+  EXPECT_NEAR(s.mean_nm, 51.4 * 1.052098, 1e-4);
+  EXPECT_NEAR(s.sd_nm, 12.3 * 1.052098, 1e-4);
+}
+
+TEST(PublishedStrengthLaw, Harbo2012AngleNamesItsSingleSubjectShapeAndRefusesUncoveredActions) {
+  EXPECT_EQ(parse_published_strength_source("harbo_2012_angle"), PublishedStrengthSource::harbo_2012_angle);
+  EXPECT_EQ(to_string(PublishedStrengthSource::harbo_2012_angle), "harbo_2012_angle");
+  EXPECT_NE(published_strength_provenance(PublishedStrengthSource::harbo_2012_angle)
+                .find("single-subject shape (Jackson 2010 / Kentel 2011)"),
+            std::string_view::npos);
+  EXPECT_EQ(harbo_2012_angle_joint(JointAction::elbow_flexion), "right_elbow_flexion");
+  for (JointAction action :
+       {JointAction::elbow_extension, JointAction::shoulder_abduction, JointAction::shoulder_adduction,
+        JointAction::wrist_flexion, JointAction::knee_extension})
+    EXPECT_THROW(harbo_2012_angle_law(action, Sex::male, 0.5), std::invalid_argument) << to_string(action);
 }
 
 }  // namespace
