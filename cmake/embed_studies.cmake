@@ -1,5 +1,6 @@
 # Compiles the shipped study files (studies/<name>.yaml) into the studies library, so that
-# `ergopop run` finds its built-in default from any directory.
+# `ergopop run` finds its built-in default from any directory, and with them the CSV clips their motion
+# phases name (studies/clips/*.csv), so that a built-in study with a motion needs no file either.
 function(ergopop_embed_studies target)
   set(entries "")
   foreach(name ${ARGN})
@@ -9,6 +10,16 @@ function(ergopop_embed_studies target)
     set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
   endforeach()
   set(ERGOPOP_BUILTIN_STUDY_ENTRIES "${entries}")
+  set(clips "")
+  file(GLOB clip_paths ${PROJECT_SOURCE_DIR}/studies/clips/*.csv)
+  list(SORT clip_paths)
+  foreach(path ${clip_paths})
+    get_filename_component(file ${path} NAME)
+    file(READ ${path} contents)
+    string(APPEND clips "    {\"clips/${file}\", R\"ergopop_clip(${contents})ergopop_clip\"},\n")
+    set_property(DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+  endforeach()
+  set(ERGOPOP_BUILTIN_CLIP_ENTRIES "${clips}")
   configure_file(${PROJECT_SOURCE_DIR}/cmake/builtin_studies.cpp.in
                  ${PROJECT_BINARY_DIR}/generated/ergopop/builtin_studies.cpp @ONLY)
   target_sources(${target} PRIVATE ${PROJECT_BINARY_DIR}/generated/ergopop/builtin_studies.cpp)

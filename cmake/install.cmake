@@ -9,6 +9,9 @@ install(TARGETS ergopop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ru
 file(GLOB ergopop_shipped_studies ${PROJECT_SOURCE_DIR}/studies/*.yaml)
 install(FILES ${ergopop_shipped_studies} ${PROJECT_SOURCE_DIR}/studies/SCHEMA.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/ergopop/studies COMPONENT runtime)
+# The clips the studies' motion phases name, so that a copied study finds them beside it.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/studies/clips DESTINATION ${CMAKE_INSTALL_DATADIR}/ergopop/studies
+        COMPONENT runtime)
 # The BVH skeleton mapping is compiled in as the default; the file is the editable copy for --bvh-mapping.
 install(FILES data/bvh_mapping.txt DESTINATION ${CMAKE_INSTALL_DATADIR}/ergopop COMPONENT runtime)
 install(FILES README.md CHANGELOG.md CITATION.cff LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)

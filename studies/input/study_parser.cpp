@@ -15,6 +15,7 @@
 #include "models/fatigue_resistance.hpp"
 #include "models/joint_strength.hpp"
 #include "models/joint_table.hpp"
+#include "motion/csv_motion_file.hpp"
 #include "motion/motion_file.hpp"
 #include "studies/input/anthropometry_ranges.hpp"
 #include "studies/input/builtin_studies.hpp"
@@ -397,13 +398,43 @@ std::string relative_to_study(const YamlInput& in, const std::string& path) {
   return (std::filesystem::path(in.file_name()).parent_path() / written).string();
 }
 
+// motion.loads: loads the study adds to the clip's own on the frames from from_s to to_s (clip time, both
+// ends included), e.g. a part held in a BVH recording, which carries no loads.
+void add_study_loads(const YamlInput& in, const YAML::Node& windows, motion::MotionClip& clip) {
+  if (!windows.IsSequence())
+    in.fail(windows, "motion.loads must be a list of {from_s, to_s, loads: [{point, force_n, moment_nm}]}");
+  if (clip.loads.empty()) clip.loads.resize(clip.frame_count());
+  for (const YAML::Node& window : windows) {
+    in.require_map(window, "motion.loads entry", {"from_s", "to_s", "loads"});
+    const double from_s =
+        in.number_in(in.required(window, "from_s"), "from_s", clip.time_s.front(), clip.time_s.back());
+    const double to_s = in.number_in(in.required(window, "to_s"), "to_s", from_s, clip.time_s.back());
+    YAML::Node held;  // the posture file's loads list, read by its own parser (line numbers kept)
+    held["loads"] = in.required(window, "loads");
+    const TaskState state = parse_task_state(held, in.file_name());
+    for (std::size_t i = 0; i < clip.frame_count(); ++i)
+      if (clip.time_s[i] >= from_s && clip.time_s[i] <= to_s)
+        clip.loads[i].insert(clip.loads[i].end(), state.loads.begin(), state.loads.end());
+  }
+}
+
 std::shared_ptr<const MotionPhase> parse_motion_phase(const YamlInput& in, const YAML::Node& node) {
-  in.require_map(node, "motion", {"file", "sg_window", "sg_order", "bvh_unit", "bvh_up", "bvh_mapping"});
+  in.require_map(node, "motion",
+                 {"file", "sg_window", "sg_order", "bvh_unit", "bvh_up", "bvh_mapping", "loads"});
   auto phase = std::make_shared<MotionPhase>();
   const YAML::Node file = in.required(node, "file");
   phase->file = relative_to_study(in, in.text(file, "motion.file"));
-  if (!std::filesystem::is_regular_file(phase->file))
+  // A built-in study's clip is compiled in beside it (builtin_studies.hpp), so it runs from any directory.
+  const BuiltinClip* builtin = nullptr;
+  if (in.file_name().rfind("built-in:", 0) == 0) {
+    for (const BuiltinClip& clip : builtin_clips())
+      if (clip.path == phase->file) builtin = &clip;
+    if (builtin == nullptr)
+      in.fail(file, "built-in study: no compiled-in clip '" + phase->file + "' (studies/clips/*.csv)");
+    phase->file = "built-in:" + phase->file;
+  } else if (!std::filesystem::is_regular_file(phase->file)) {
     in.fail(file, "motion file '" + phase->file + "' does not exist (paths are relative to the study file)");
+  }
   if (node["sg_window"])
     phase->smoother.window_frames = static_cast<int>(in.count(node["sg_window"], "sg_window", 3, 1001));
   if (node["sg_order"])
@@ -419,7 +450,8 @@ std::shared_ptr<const MotionPhase> parse_motion_phase(const YamlInput& in, const
     bvh.mapping_file = relative_to_study(in, in.text(node["bvh_mapping"], "bvh_mapping"));
   // The motion readers name the motion file and its line; the smoother's limits name the study's entry.
   try {
-    phase->clip = motion::load_motion_file(phase->file, bvh);
+    phase->clip = builtin != nullptr ? motion::parse_csv_motion(std::string(builtin->text), phase->file)
+                                     : motion::load_motion_file(phase->file, bvh);
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }
@@ -430,6 +462,7 @@ std::shared_ptr<const MotionPhase> parse_motion_phase(const YamlInput& in, const
   }
   if (phase->clip.frame_count() < 2)
     in.fail(file, "motion file '" + phase->file + "' has one frame; a motion phase needs at least two");
+  if (const YAML::Node loads = node["loads"]) add_study_loads(in, loads, phase->clip);
   return phase;
 }
 

@@ -24,11 +24,11 @@ void check_supported(const Study& study) {
       throw InputError(spec.source_location + ": joint '" + spec.label + "': fatigue_model '" +
                        spec.fatigue_model +
                        "' is not supported for a task of phases yet; use ma or ma_recovery");
-    if (spec.strength.model == "anderson_2007")
-      throw InputError(spec.source_location + ": joint '" + spec.label +
-                       "': strength anderson_2007 depends on the joint's angle and rate, which a task of "
-                       "phases changes frame by frame; not supported for phases yet (use calibrated or "
-                       "harbo_2012)");
+    if (spec.strength.model == "anderson_2007" || spec.strength.model == "harbo_2012_angle")
+      throw InputError(spec.source_location + ": joint '" + spec.label + "': strength " +
+                       spec.strength.model +
+                       " depends on the joint's angle, which a task of phases changes frame by frame; not "
+                       "supported for phases yet (use calibrated or harbo_2012)");
   }
 }
 
