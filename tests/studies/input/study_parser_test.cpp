@@ -21,7 +21,7 @@ std::string error_of(const std::string& text) {
 
 TEST(StudyParser, EveryShippedStudyParses) {
   for (const BuiltinStudy& s : builtin_studies()) {
-    const Study study = parse_study(std::string(s.yaml), std::string(s.name));
+    const Study study = parse_study(std::string(s.yaml), "built-in:" + std::string(s.name));
     EXPECT_EQ(study.name, s.name);
     EXPECT_FALSE(study.joints.empty());
   }
