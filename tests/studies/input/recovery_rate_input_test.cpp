@@ -6,6 +6,7 @@
 #include <string>
 
 #include "studies/input/study_parser.hpp"
+#include "tests/studies/input/minimal_study.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -30,12 +31,7 @@ joints:
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    (void)parse_study(text, "bad.yaml");
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_of<std::invalid_argument>(text, "bad.yaml");
 }
 
 TEST(RecoveryRateInput, ReadForMaRecoveryOnly) {
