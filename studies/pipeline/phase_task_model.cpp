@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "models/dynamic_torque_basis.hpp"
 #include "models/joint_table.hpp"
 #include "models/ma_fatigue_model.hpp"
 #include "models/ma_recovery_model.hpp"
+#include "models/single_subject_torque_angle.hpp"
 #include "models/static_torque_basis.hpp"
 #include "motion/motion_torques.hpp"
 #include "studies/input/input_error.hpp"
@@ -24,11 +26,11 @@ void check_supported(const Study& study) {
       throw InputError(spec.source_location + ": joint '" + spec.label + "': fatigue_model '" +
                        spec.fatigue_model +
                        "' is not supported for a task of phases yet; use ma or ma_recovery");
-    if (spec.strength.model == "anderson_2007" || spec.strength.model == "harbo_2012_angle")
-      throw InputError(spec.source_location + ": joint '" + spec.label + "': strength " +
-                       spec.strength.model +
-                       " depends on the joint's angle, which a task of phases changes frame by frame; not "
-                       "supported for phases yet (use calibrated or harbo_2012)");
+    if (spec.strength.model == "anderson_2007")
+      throw InputError(spec.source_location + ": joint '" + spec.label +
+                       "': strength anderson_2007 depends on the joint's angle and rate, which a task of "
+                       "phases changes frame by frame; not supported for phases yet (use calibrated, "
+                       "harbo_2012 or harbo_2012_angle)");
   }
 }
 
@@ -50,10 +52,28 @@ double torque_of(const TorqueCoefficients& k, const TorqueCoefficients& body) {
 PhaseTaskModel::PhaseTaskModel(const Study& study) {
   check_supported(study);
   std::vector<int> joints;
+  // harbo_2012_angle: the worker's strength S(θ) = S_Harbo·s(θ) follows the joint's angle step by step. The
+  // strength model gives S at the task state's angle θ₀ (StaticTaskModel; 0 for phases), so each step's
+  // torque terms are scaled by t(θ₀)/t(θₖ): f = |τₖ|·t(θ₀)/t(θₖ) / S(θ₀) = |τₖ| / S(θₖ), exactly, as f is
+  // linear in the terms (models/single_subject_torque_angle.hpp).
+  std::vector<std::optional<models::TorqueAngleShape>> shapes;
   for (const OutcomeJointSpec& spec : study.joints) {
     joints.push_back(models::joint_index(spec.joint_name));
     recovers_.push_back(spec.fatigue_model == models::MaRecoveryModel::kName);
+    shapes.push_back(spec.strength.model == "harbo_2012_angle"
+                         ? models::single_subject_shape_for(models::parse_joint_action(spec.strength.action))
+                         : std::nullopt);
   }
+  const auto strength_scale = [&](std::size_t j, const models::JointVector& angle_rad) {
+    if (!shapes[j]) return 1.0;
+    const int joint = joints[j];
+    return models::torque_angle_factor(*shapes[j], study.task.state.angle_rad(joint)) /
+           models::torque_angle_factor(*shapes[j], angle_rad(joint));
+  };
+  const auto scaled = [](TorqueCoefficients k, double scale) {
+    for (double& term : k) term *= scale;
+    return k;
+  };
   coefficients_.resize(joints.size());
   const auto add_step = [&](double duration_s) {
     start_s_.push_back(cycle_s_);
@@ -75,7 +95,8 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
       const models::JointVector zero = models::JointVector::Zero();
       add_step(phase.duration_s);
       for (std::size_t j = 0; j < joints.size(); ++j)
-        coefficients_[j].push_back(coefficients_of(a, b, c, zero, zero, zero, joints[j]));
+        coefficients_[j].push_back(scaled(coefficients_of(a, b, c, zero, zero, zero, joints[j]),
+                                          strength_scale(j, phase.state.angle_rad)));
     } else {
       const MotionPhase& motion = *phase.motion;
       const std::vector<models::DynamicTorqueBasis> basis =
@@ -90,7 +111,8 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
         const models::JointVector d3 = models::anatomical_torque(frame.inertial_m3_per_h4());
         add_step(motion.clip.time_s[i + 1] - motion.clip.time_s[i]);
         for (std::size_t j = 0; j < joints.size(); ++j)
-          coefficients_[j].push_back(coefficients_of(a, b, c, d1, d2, d3, joints[j]));
+          coefficients_[j].push_back(scaled(coefficients_of(a, b, c, d1, d2, d3, joints[j]),
+                                            strength_scale(j, motion.clip.angle_rad[i])));
       }
     }
     segment.end_step = duration_s_.size();

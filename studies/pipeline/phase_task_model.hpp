@@ -5,8 +5,9 @@
 // per reported joint and step the six coefficients of the dynamic torque basis
 // (models/dynamic_torque_basis.hpp, anatomical sense): τ = H·M·k₀ + H·k₁ + k₂ + M·H²·k₃ + (M²/H)·k₄ +
 // (M³/H⁴)·k₅. A worker's relative load in step s is then f = |τ_s(H, M)| / S with S the worker's strength
-// (StaticTaskModel's laws: calibrated or posture-independent), so the per-worker loop is a few multiply-adds
-// per step and joint (studies/pipeline/phase_fatigue.hpp).
+// (StaticTaskModel's laws: calibrated or posture-independent; harbo_2012_angle's shape at each step's angle
+// is folded into that step's terms, phase_task_model.cpp), so the per-worker loop is a few multiply-adds per
+// step and joint (studies/pipeline/phase_fatigue.hpp).
 //
 // Calibrated strengths: the mean strength is such that the reference body's largest relative load over the
 // cycle equals relative_load_at_mean [choice: the peak of the cycle stands for the paper's held posture; for
