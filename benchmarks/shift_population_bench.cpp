@@ -3,7 +3,7 @@
 // then for every worker the torques, strength, relative load and fatigue of every frame and the aggregation.
 // The clip is generated here: 180 s at 100 Hz (18,000 frame steps) of reach, pick a 5 kg part, place it
 // overhead and return, repeated every 20 s, with the part's weight at the hand while it is held; two
-// reported joints (shoulder, elbow), 100,000 workers (issue 11's target: ≤ 10 s on 2 cores).
+// reported joints (shoulder, elbow), 100,000 workers (the target: ≤ 10 s on 2 cores, benchmarks/README.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

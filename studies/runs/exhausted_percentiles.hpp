@@ -1,8 +1,8 @@
 #pragma once
-// The rule every population output follows for HS(t)/HS_max (issue 11; studies/SCHEMA.md): exhausted workers
-// are reported as exhausted, never as a strength, since the fatigue model stops being valid at exhaustion.
-// A worker exhausted by t ranks below every capacity at t; a report percentile whose type-7 lower rank
-// ⌊(n − 1)p⌋ (engine/type7_quantiles.hpp) falls among the `exhausted` lowest of n is NaN ("exhausted" in
+// The rule every population output follows for HS(t)/HS_max (studies/SCHEMA.md, "Tasks over time"): exhausted
+// workers are reported as exhausted, never as a strength, since the fatigue model stops being valid at
+// exhaustion. A worker exhausted by t ranks below every capacity at t; a report percentile whose type-7 lower
+// rank ⌊(n − 1)p⌋ (engine/type7_quantiles.hpp) falls among the `exhausted` lowest of n is NaN ("exhausted" in
 // the outputs), otherwise the capacity of the non-exhausted workers at that rank.
 #include <cstdint>
 #include <limits>
