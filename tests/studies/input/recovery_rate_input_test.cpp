@@ -11,23 +11,10 @@
 namespace ergopop::studies {
 namespace {
 
+// kMinimalStudy with `joint_lines` added to its shoulder joint (after its strength, line 16).
 std::string study_with(const std::string& joint_lines) {
-  return R"(name: t
-task:
-  duration_s: 180
-  reporting_interval_s: 30
-  state:
-    posture_deg: {right_elbow_flexion: 90}
-population:
-  reference_body: {stature_m: 1.759, mass_kg: 78.9}
-  male: {stature_m: 1.759, mass_kg: 78.9}
-joints:
-  - label: elbow
-    joint: right_elbow_flexion
-    muscle_group: elbow
-    strength: {model: calibrated, action: elbow_flexion, relative_load_at_mean: 0.2, cv: 0.2}
-)" + joint_lines +
-         "workers: 1000\nseed: 7\n";
+  const std::string strength = "cv: 0.2311}\n";
+  return testing::replaced(strength, strength + joint_lines);
 }
 
 std::string error_of(const std::string& text) {
@@ -42,9 +29,9 @@ TEST(RecoveryRateInput, ReadForMaRecoveryOnly) {
                    .joints.front()
                    .recovery_rate_per_min);
   EXPECT_EQ(error_of(study_with("    recovery_rate_per_min: 1.2\n")),
-            "bad.yaml:15:28: recovery_rate_per_min has no effect unless fatigue_model is ma_recovery");
+            "bad.yaml:17:28: recovery_rate_per_min has no effect unless fatigue_model is ma_recovery");
   EXPECT_NE(error_of(study_with("    fatigue_model: ma_recovery\n    recovery_rate_per_min: 0\n"))
-                .find("bad.yaml:16:28"),
+                .find("bad.yaml:18:28"),
             std::string::npos);
   EXPECT_NE(error_of(study_with("    fatigue_model: ma_recovery\n    recovery_rate_per_min: 101\n")), "");
 }

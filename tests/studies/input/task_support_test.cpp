@@ -5,29 +5,15 @@
 #include <string>
 
 #include "studies/input/study_parser.hpp"
+#include "tests/studies/input/minimal_study.hpp"
 
 namespace ergopop::studies {
 namespace {
 
+// kMinimalStudy with `support_line` added to its task (after reporting_interval_s, line 4).
 std::string study_with(const std::string& support_line) {
-  return R"(name: t
-task:
-  duration_s: 180
-  reporting_interval_s: 30
-)" + support_line +
-         R"(  state:
-    posture_deg: {right_elbow_flexion: 90}
-population:
-  reference_body: {stature_m: 1.759, mass_kg: 78.9}
-  male: {stature_m: 1.759, mass_kg: 78.9}
-joints:
-  - label: elbow
-    joint: right_elbow_flexion
-    muscle_group: elbow
-    strength: {model: calibrated, action: elbow_flexion, relative_load_at_mean: 0.2, cv: 0.2}
-workers: 1000
-seed: 7
-)";
+  const std::string interval = "  reporting_interval_s: 30\n";
+  return testing::replaced(interval, interval + support_line);
 }
 
 TEST(TaskSupport, DefaultsToThePelvisAndReadsStanding) {
