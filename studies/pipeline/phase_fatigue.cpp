@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "models/joint_strength.hpp"
-#include "models/ma_recovery_model.hpp"
 
 namespace ergopop::studies {
 
@@ -47,7 +46,6 @@ PhaseFatigueEvaluator::PhaseFatigueEvaluator(const Study& study, const PhaseTask
     : model_(&model),
       duration_s_(study.task.duration_s),
       cycle_s_(model.cycle_s()),
-      recovery_rate_per_min_(models::kMaRecoveryRatePerMin),
       times_s_(times_s.begin(), times_s.end()) {
   const double cycles = duration_s_ / cycle_s_;
   full_cycles_ = static_cast<std::uint64_t>(std::floor(cycles + kTimeTolerance));
@@ -182,7 +180,7 @@ ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoeffici
   if (!(strength_nm > 0.0)) return no_strength(capacity_out);
   const double inv_strength = 1.0 / strength_nm;
   const double inv_m_s = 1.0 / (kSecondsPerMinute * resistance_min);
-  const double recovery_per_s = model_->recovers(j) ? recovery_rate_per_min_ / kSecondsPerMinute : 0.0;
+  const double recovery_per_s = model_->recovery_rate_per_min(j) / kSecondsPerMinute;
   const CycleProbe cycle = cycle_pass(j, body, inv_strength, inv_m_s, recovery_per_s, probes);
   return finish(j, body, inv_strength, inv_m_s, recovery_per_s, cycle, probes, capacity_out);
 }
@@ -238,7 +236,7 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
   const ReportedJoint& joint = model_->strengths().joints()[j];
   const std::size_t probe_count = probe_offset_s_.size();
   const std::size_t time_count = time_cycle_.size();
-  const double recovery_per_s = model_->recovers(j) ? recovery_rate_per_min_ / kSecondsPerMinute : 0.0;
+  const double recovery_per_s = model_->recovery_rate_per_min(j) / kSecondsPerMinute;
   // Per lane: strength, resistance and body factors (a lane without strength runs with f = 0, unused).
   std::array<double, L> inv_strength{};
   std::array<double, L> inv_m_s{};

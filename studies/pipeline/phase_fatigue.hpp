@@ -98,7 +98,6 @@ class PhaseFatigueEvaluator {
   double cycle_s_ = 0.0;
   std::uint64_t full_cycles_ = 0;  // cycles that run whole
   double partial_s_ = 0.0;         // the last cycle's length when the shift cuts it, else 0
-  double recovery_rate_per_min_ = 0.0;
   // Probes sorted by offset: the offset, the step it falls in; probe of each reporting time and its cycle.
   std::vector<double> probe_offset_s_;
   std::vector<std::size_t> probe_step_;

@@ -60,6 +60,8 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
   for (const OutcomeJointSpec& spec : study.joints) {
     joints.push_back(models::joint_index(spec.joint_name));
     recovers_.push_back(spec.fatigue_model == models::MaRecoveryModel::kName);
+    recovery_rate_per_min_.push_back(
+        recovers_.back() ? spec.recovery_rate_per_min.value_or(models::kMaRecoveryRatePerMin) : 0.0);
     shapes.push_back(spec.strength.model == "harbo_2012_angle"
                          ? models::single_subject_shape_for(models::parse_joint_action(spec.strength.action))
                          : std::nullopt);

@@ -65,6 +65,9 @@ class PhaseTaskModel {
   }
   // Joint j's fatigue model has recovery in rest ("ma_recovery"); else "ma": rests keep the capacity.
   [[nodiscard]] bool recovers(std::size_t j) const { return recovers_[j]; }
+  // Joint j's recovery rate R in rest (min⁻¹): the study's recovery_rate_per_min, else Ma et al. 2010's
+  // (models/ma_recovery_model.hpp); 0 under "ma".
+  [[nodiscard]] double recovery_rate_per_min(std::size_t j) const { return recovery_rate_per_min_[j]; }
   [[nodiscard]] double cycle_s() const { return cycle_s_; }
   // Joint j's largest |τ| over the cycle at the study's reference body (N·m).
   [[nodiscard]] double reference_peak_torque_nm(std::size_t j) const { return reference_peak_nm_[j]; }
@@ -75,6 +78,7 @@ class PhaseTaskModel {
   std::vector<CycleSegment> segments_;
   std::vector<std::vector<TorqueCoefficients>> coefficients_;
   std::vector<bool> recovers_;
+  std::vector<double> recovery_rate_per_min_;
   std::vector<double> reference_peak_nm_;
   double cycle_s_ = 0.0;
   void split_unloaded_steps();
