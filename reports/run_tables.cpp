@@ -19,6 +19,15 @@ using namespace studies;  // the results this layer renders
 
 namespace {
 
+// The note under a joint whose model ignores the rows' fatigue resistance, so that equal rows read as meant.
+void note_rows_without_resistance(const JointGrid& j, Table& t) {
+  if (j.depends_on_resistance) return;
+  t.notes.push_back(
+      "Every row is the same: this joint's fatigue model takes its rates from the joint's region "
+      "(the three-compartment model's F and R, models/three_compartment_parameters.hpp), not from the "
+      "worker's fatigue resistance m, which only the Ma models use.");
+}
+
 std::string sigma_label(const char* symbol, double k) {
   if (k == 0.0) return symbol;
   return fmt::format("{}{}{}σ", symbol, k > 0 ? "+" : "−",
@@ -69,6 +78,7 @@ TableSection met_section(const PercentileGrid& grid, bool by_model) {
       for (double met : j.met_s[r]) row.push_back(seconds_cell(met));
       t.add_row(std::move(row), "s");
     }
+    note_rows_without_resistance(j, t);
     section.tables.push_back(std::move(t));
   }
   return section;
@@ -129,6 +139,7 @@ TableSection reduction_section(const PercentileGrid& grid, bool by_model) {
       }
       t.add_row(std::move(row), "fraction");
     }
+    note_rows_without_resistance(j, t);
     section.tables.push_back(std::move(t));
   }
   return section;

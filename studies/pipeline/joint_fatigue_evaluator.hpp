@@ -64,6 +64,8 @@ class JointFatigueEvaluator {
                         double recovery_rate_per_min = models::kMaRecoveryRatePerMin);
 
   [[nodiscard]] const std::string& model_name() const { return model_name_; }
+  // False for the 3CC, whose F and R belong to the joint's region: its outcome ignores the worker's m.
+  [[nodiscard]] bool depends_on_resistance() const { return kind_ != Kind::tabulated; }
   // Segments of the scratch history evaluate() needs.
   [[nodiscard]] std::size_t history_size() const { return unit_history_.size(); }
   [[nodiscard]] std::size_t time_count() const { return times_s_.size(); }

@@ -51,6 +51,7 @@ void fill_by_model(JointGrid& g, const JointFatigueEvaluator& model, double dura
   }
   (void)model.evaluate(mean_load, mean_resistance_min, history, capacity);
   g.normalized_strength = capacity;
+  g.depends_on_resistance = model.depends_on_resistance();
 }
 
 }  // namespace

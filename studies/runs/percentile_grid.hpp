@@ -34,6 +34,8 @@ struct JointGrid {
   // HS(t)/HS_max of the mean worker (m̄, S) at each reporting time.
   std::vector<double> normalized_strength;
   double mean_strength_nm = 0.0;  // S, the mean worker's HS_max at this joint
+  // False when the joint's fatigue model ignores the fatigue resistance m (the 3CC): every row is the same.
+  bool depends_on_resistance = true;
 };
 
 struct PercentileGrid {
