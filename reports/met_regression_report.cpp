@@ -113,9 +113,11 @@ std::string render_met_regression_table(const MetRegressionReport& report) {
   out += fmt::format("{:<20} {:<10} {:<34} {:>7} {:>8}  {}\n", "set", "group", "citation", "m", "paper m",
                      "status");
   for (const MetRegressionRow& row : report.rows) {
-    out += fmt::format("{:<20} {:<10} {:<34} {:>7} {:>8}  {}\n", models::to_string(row.model->set),
+    const std::string status = status_text(row);
+    // A row without a status ends at its last number (no trailing blanks in a text a user may diff).
+    out += fmt::format("{:<20} {:<10} {:<34} {:>7} {:>8}{}{}\n", models::to_string(row.model->set),
                        row.model->group, row.model->citation, optional_number(row.m_min, 4),
-                       optional_number(row.model->paper_m_min, 3), status_text(row));
+                       optional_number(row.model->paper_m_min, 3), status.empty() ? "" : "  ", status);
   }
   out += fmt::format("\nPer muscle group (paper's pool; sd is the sample SD)\n");
   out += fmt::format("{:<10} {:>5} {:>8} {:>8}   {:>5} {:>8} {:>8}   {:>8} {:>8} {:>9}\n", "group", "n",
