@@ -26,7 +26,8 @@ Plot strength_band_plot(const studies::RunResult& result, std::size_t joint);
 // a band stops where its percentile falls among the exhausted.
 Plot shift_band_plot(const studies::RunResult& result, std::size_t joint);
 Plot met_by_strength_plot(const studies::RunResult& result, std::size_t joint);
-// Empty (no bars) when the run kept no histogram (streaming quantiles beyond 2·10⁷ workers).
+// Empty (no bars) when the run kept no histogram (streaming quantiles beyond the exact limits of
+// studies/runs/population_run.hpp).
 Plot met_histogram_plot(const studies::RunResult& result, std::size_t joint);
 Plot reduction_histogram_plot(const studies::RunResult& result, std::size_t joint);
 

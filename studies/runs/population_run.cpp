@@ -7,8 +7,6 @@
 #include <limits>
 #include <optional>
 #include <span>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "engine/outcome_buffer.hpp"
@@ -16,10 +14,10 @@
 #include "engine/reduce_workers.hpp"
 #include "engine/task_arena.hpp"
 #include "engine/type7_quantiles.hpp"
-#include "studies/input/input_error.hpp"
 #include "studies/input/reporting_times.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/pipeline/population_workspace.hpp"
+#include "studies/runs/capacity_sketch.hpp"
 #include "studies/runs/exhausted_percentiles.hpp"
 #include "studies/runs/joint_tally.hpp"
 
@@ -40,9 +38,38 @@ struct JointSketches {
   engine::QuantileSketch sustained_rate;
 };
 
+// Per joint, the sketches used beyond kLoadHistoryExactValueLimit (load history): the endurance of every
+// worker (∞ included), the reduction 1 − HS(T)/HS_max of the sustaining workers, and HS(t)/HS_max at each
+// reporting time with the exhausted as kExhaustedCapacity (studies/runs/capacity_sketch.hpp).
+struct HistorySketches {
+  HistorySketches(std::size_t times, std::uint64_t expected)
+      : met_s(engine::kDefaultSketchCapacity, expected), reduction(engine::kDefaultSketchCapacity, expected) {
+    for (std::size_t t = 0; t < times; ++t) capacity.emplace_back(expected);
+  }
+  engine::QuantileSketch met_s;
+  engine::QuantileSketch reduction;
+  std::vector<CapacitySketch> capacity;
+  void merge(const HistorySketches& other) {
+    met_s.merge(other.met_s);
+    reduction.merge(other.reduction);
+    for (std::size_t t = 0; t < capacity.size(); ++t) capacity[t].merge(other.capacity[t]);
+  }
+  void seal() {
+    met_s.seal();
+    reduction.seal();
+    for (CapacitySketch& c : capacity) c.seal();
+  }
+  [[nodiscard]] double rank_error_bound() const {
+    double bound = std::max(met_s.rank_error_bound(), reduction.rank_error_bound());
+    for (const CapacitySketch& c : capacity) bound = std::max(bound, c.rank_error_bound());
+    return bound;
+  }
+};
+
 struct BlockTally {
   std::vector<JointTally> joints;
-  std::vector<JointSketches> sketches;  // empty in exact mode
+  std::vector<JointSketches> sketches;            // closed form beyond the exact limit, else empty
+  std::vector<HistorySketches> history_sketches;  // load history beyond the exact limit, else empty
 
   void merge(const BlockTally& other) {
     for (std::size_t j = 0; j < joints.size(); ++j) joints[j].merge(other.joints[j]);
@@ -51,6 +78,8 @@ struct BlockTally {
       sketches[j].rate.merge(other.sketches[j].rate);
       sketches[j].sustained_rate.merge(other.sketches[j].sustained_rate);
     }
+    for (std::size_t j = 0; j < history_sketches.size(); ++j)
+      history_sketches[j].merge(other.history_sketches[j]);
   }
 };
 
@@ -108,7 +137,8 @@ OutcomeHistogram parallel_histogram(std::span<const double> values, double lower
 class PopulationRun {
  public:
   PopulationRun(const Study& study, const PopulationEvaluator& evaluator, std::uint64_t workers,
-                const engine::RunOptions& options, bool figure_histograms)
+                const engine::RunOptions& options, bool figure_histograms,
+                std::uint64_t load_history_exact_values)
       : evaluator_(evaluator),
         sampler_(study, evaluator.model()),
         options_(options),
@@ -117,7 +147,8 @@ class PopulationRun {
         duration_s_(study.task.duration_s),
         times_(reporting_times(study.task)),
         closed_form_(evaluator.form() == OutcomeForm::decay_rate),
-        exact_(!closed_form_ || workers <= kExactQuantileWorkerLimit),
+        exact_(population_run_is_exact(evaluator.form(), workers, evaluator.joint_count(), times_.size(),
+                                       load_history_exact_values)),
         figure_histograms_(figure_histograms) {
     if (exact_)
       for (std::size_t j = 0; j < evaluator.joint_count(); ++j)
@@ -145,8 +176,12 @@ class PopulationRun {
     BlockTally tally;
     tally.joints.assign(evaluator_.joint_count(), JointTally(times_.size()));
     if (!exact_)
-      for (std::size_t j = 0; j < evaluator_.joint_count(); ++j)
-        tally.sketches.emplace_back(options_.block_size);
+      for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
+        if (closed_form_)
+          tally.sketches.emplace_back(options_.block_size);
+        else
+          tally.history_sketches.emplace_back(times_.size(), options_.block_size);
+      }
     return tally;
   }
 
@@ -206,6 +241,7 @@ class PopulationRun {
     const std::size_t time_count = times_.size();
     const double duration_s = duration_s_;  // locals, as in accumulate_closed_form
     const std::uint64_t workers = workers_;
+    const bool exact = exact_;
     const std::span<const double> times(times_);
     for (std::uint64_t i = first; i < end; ++i) {
       sampler_.draw(i, ws.worker);
@@ -213,18 +249,28 @@ class PopulationRun {
         const double endurance_s = evaluator_.evaluate_worker(j, ws.worker, ws.history, ws.capacity);
         JointTally& t = tally.joints[j];
         if (std::isfinite(endurance_s)) t.met_s.add(endurance_s);
-        if (endurance_s >= duration_s)
+        const bool sustains = endurance_s >= duration_s;
+        if (sustains)
           t.end_outcome.add(1.0 - ws.capacity.back());
         else
           t.add_not_sustaining(endurance_s, times);
-        StoredJointOutcomes& s = stored_[j];
-        s.met_s[i] = endurance_s;
         // A worker exhausted by t sorts below every capacity (exhausted_percentiles.hpp): the model's value
         // past exhaustion is not a strength.
-        for (std::size_t c = 0; c < time_count; ++c)
-          s.curve[c * workers + i] = endurance_s < times[c] ? kExhaustedCapacity : ws.capacity[c];
+        if (exact) {
+          StoredJointOutcomes& s = stored_[j];
+          s.met_s[i] = endurance_s;
+          for (std::size_t c = 0; c < time_count; ++c)
+            s.curve[c * workers + i] = endurance_s < times[c] ? kExhaustedCapacity : ws.capacity[c];
+        } else {
+          HistorySketches& s = tally.history_sketches[j];
+          s.met_s.add(endurance_s);
+          if (sustains) s.reduction.add(1.0 - ws.capacity.back());
+          for (std::size_t c = 0; c < time_count; ++c)
+            s.capacity[c].add(endurance_s < times[c] ? kExhaustedCapacity : ws.capacity[c]);
+        }
       }
     }
+    for (HistorySketches& s : tally.history_sketches) s.seal();  // as in accumulate_closed_form
   }
 
   // Column c of joint j (see columns()); empty when it has no values (no worker sustains the task).
@@ -303,8 +349,20 @@ class PopulationRun {
         if (figure_histograms_) add_histograms(j, out);
         continue;
       }
+      const auto identity = [](double x) { return x; };
+      if (!closed_form_) {
+        const HistorySketches& s = total.history_sketches[j];
+        out.met_s.percentiles = sketch_percentiles(s.met_s, false, identity);
+        if (s.reduction.count() > 0)
+          out.reduction_at_end.percentiles = sketch_percentiles(s.reduction, false, identity);
+        for (std::size_t t = 0; t < times_.size(); ++t)
+          out.normalized_strength.push_back(
+              s.capacity[t].percentiles(workers_, total.joints[j].exhausted[t]));
+        summary.quantile_rank_error_bound = std::max(summary.quantile_rank_error_bound, s.rank_error_bound());
+        continue;
+      }
       const JointSketches& s = total.sketches[j];
-      out.met_s.percentiles = sketch_percentiles(s.met_s, false, [](double x) { return x; });
+      out.met_s.percentiles = sketch_percentiles(s.met_s, false, identity);
       if (s.sustained_rate.count() > 0)
         out.reduction_at_end.percentiles = sketch_percentiles(s.sustained_rate, false, reduction);
       for (double t : times_) out.normalized_strength.push_back(sketch_percentiles(s.rate, true, hs_at(t)));
@@ -393,31 +451,24 @@ class PopulationRun {
 
 }  // namespace
 
-void check_load_history_run_size(const Study& study, const StaticTaskModel& model, std::uint64_t workers) {
-  const std::size_t joint_count = model.joints().size();
-  const std::size_t values_per_joint = reporting_times(study.task).size() + 1;  // endurance and capacities
-  const std::uint64_t stored = workers * joint_count * values_per_joint;
-  if ((workers != 0 && stored / workers != joint_count * values_per_joint) ||
-      stored > kStoredOutcomeValueLimit)
-    throw InputError(study.source + ": a run over a load history stores every worker's endurance and " +
-                     "capacities; " + std::to_string(workers) + " workers × " + std::to_string(joint_count) +
-                     " joints × " + std::to_string(values_per_joint) + " values exceed the limit of " +
-                     std::to_string(kStoredOutcomeValueLimit) + "; run fewer workers");
+bool population_run_is_exact(OutcomeForm form, std::uint64_t workers, std::size_t joints,
+                             std::size_t reporting_times, std::uint64_t load_history_exact_values) {
+  if (form == OutcomeForm::decay_rate) return workers <= kExactQuantileWorkerLimit;
+  const std::uint64_t per_worker = joints * (reporting_times + 1);  // endurance and capacities
+  return workers <= load_history_exact_values / std::max<std::uint64_t>(per_worker, 1);
 }
 
 PopulationSummary run_population(const Study& study, const PopulationEvaluator& evaluator,
                                  std::uint64_t workers, const engine::RunOptions& options,
-                                 bool figure_histograms) {
-  if (evaluator.form() == OutcomeForm::sampled_capacity)
-    check_load_history_run_size(study, evaluator.model(), workers);
-  return PopulationRun(study, evaluator, workers, options, figure_histograms).run();
+                                 bool figure_histograms, std::uint64_t load_history_exact_values) {
+  return PopulationRun(study, evaluator, workers, options, figure_histograms, load_history_exact_values)
+      .run();
 }
 
 PopulationSummary run_population(const Study& study, const StaticTaskModel& model, std::uint64_t workers,
                                  const engine::RunOptions& options) {
   if (!needs_general_fatigue_path(study))
     return run_population(study, PopulationEvaluator(model), workers, options);
-  check_load_history_run_size(study, model, workers);  // before integrating any 3CC table
   const std::vector<JointFatigueEvaluator> histories = make_joint_fatigue_evaluators(study, model);
   return run_population(study, PopulationEvaluator(model, histories), workers, options);
 }

@@ -5,7 +5,9 @@
 // per worker), and aggregates in three steps:
 //   accumulate  in parallel blocks of workers (engine/reduce_workers.hpp): per joint a JointTally
 //               (studies/runs/joint_tally.hpp) and every worker's outcome stored at the worker's own index
-//               (or, for more than kExactQuantileWorkerLimit closed-form workers, streaming sketches);
+//               (or, beyond kExactQuantileWorkerLimit closed-form workers or kLoadHistoryExactValueLimit
+//               load-history values, streaming sketches merged in block order, so that memory no longer
+//               grows with the number of workers);
 //   select      the order statistics of every reported percentile, all joints and columns in parallel
 //               (engine/type7_quantiles.hpp);
 //   assemble    the PopulationSummary.
@@ -26,19 +28,25 @@ namespace ergopop::studies {
 // (engine/quantile_sketch.hpp) rather than from every stored outcome (2 doubles per joint and worker).
 inline constexpr std::uint64_t kExactQuantileWorkerLimit = 20'000'000;
 
-// Stored load-history outcomes (workers × joints × (reporting times + 1) doubles) beyond which the run is
-// refused rather than exhaust memory (1.6 GB).
-inline constexpr std::uint64_t kStoredOutcomeValueLimit = 200'000'000;
+// Load-history outcomes stored for exact quantiles (workers × joints × (reporting times + 1) doubles, 400 MB,
+// the shift route's kShiftExactValueLimit): beyond them, per joint, a sketch of the endurance, of the
+// sustaining workers' reduction and of the capacity at each reporting time. drilling_work_rest (2 joints,
+// 7 reporting times) stays exact up to 3 125 000 workers; every shipped and golden load-history case is far
+// below it.
+inline constexpr std::uint64_t kLoadHistoryExactValueLimit = 50'000'000;
 
-// Throws std::runtime_error (naming the study's file) when a load-history run of `workers` workers would
-// store more than kStoredOutcomeValueLimit values. Cheap: call it before building the evaluators (a 3CC
-// table takes seconds).
-void check_load_history_run_size(const Study& study, const StaticTaskModel& model, std::uint64_t workers);
+// Whether a run keeps every worker's outcome (exact quantiles, figure histograms) rather than sketches.
+[[nodiscard]] bool population_run_is_exact(
+    OutcomeForm form, std::uint64_t workers, std::size_t joints, std::size_t reporting_times,
+    std::uint64_t load_history_exact_values = kLoadHistoryExactValueLimit);
 
 // `figure_histograms`: also fill JointPopulation's histograms (exact mode only; see run_study.hpp).
+// `load_history_exact_values`: the stored values beyond which a load history streams (tests lower it to
+// compare both routes).
 PopulationSummary run_population(const Study& study, const PopulationEvaluator& evaluator,
                                  std::uint64_t workers, const engine::RunOptions& options,
-                                 bool figure_histograms = false);
+                                 bool figure_histograms = false,
+                                 std::uint64_t load_history_exact_values = kLoadHistoryExactValueLimit);
 
 // The same with the evaluator the study calls for: the closed form for a held posture under the Ma model,
 // else the load histories of make_joint_fatigue_evaluators (studies/pipeline/joint_fatigue_evaluator.hpp).

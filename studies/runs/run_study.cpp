@@ -41,7 +41,6 @@ RunResult run_study(const Study& study, const engine::RunOptions& options, bool 
         run_population(study, PopulationEvaluator(model), study.workers, options, figure_histograms);
     return result;
   }
-  check_load_history_run_size(study, model, study.workers);  // before integrating any 3CC table
   const std::vector<JointFatigueEvaluator> histories = make_joint_fatigue_evaluators(study, model);
   result.grid = build_percentile_grid(study, model, histories);
   result.met_by_strength = strength_percentile_curve(study, model, histories);

@@ -9,6 +9,8 @@ namespace ergopop::studies {
 // `figure_histograms`: also count the histograms of MET and of the end reduction the HTML report draws
 // (JointPopulation::met_histogram): a pass over every stored outcome, about 40 ns per worker and joint on the
 // drilling study, so only a run that writes a report asks for it. The text outputs do not depend on it.
+// Exact mode only: beyond the exact limits of studies/runs/population_run.hpp (closed form or load history)
+// nothing is stored per worker and the report says there is no histogram.
 RunResult run_study(const Study& study, const engine::RunOptions& options, bool figure_histograms = false);
 
 }  // namespace ergopop::studies

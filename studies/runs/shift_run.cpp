@@ -19,6 +19,7 @@
 #include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
+#include "studies/runs/capacity_sketch.hpp"
 #include "studies/runs/exhausted_percentiles.hpp"
 #include "studies/runs/joint_tally.hpp"
 
@@ -27,15 +28,15 @@ namespace ergopop::studies {
 namespace {
 
 // Per joint, beyond the exact limit: the endurance, the cycle of exhaustion and the capacity at each time
-// (kExhaustedCapacity for the exhausted, which sort first).
+// (kExhaustedCapacity for the exhausted, which sort first: studies/runs/capacity_sketch.hpp).
 struct ShiftSketches {
   ShiftSketches(std::size_t times, std::uint64_t expected)
       : endurance(engine::kDefaultSketchCapacity, expected), cycle(engine::kDefaultSketchCapacity, expected) {
-    for (std::size_t t = 0; t < times; ++t) capacity.emplace_back(engine::kDefaultSketchCapacity, expected);
+    for (std::size_t t = 0; t < times; ++t) capacity.emplace_back(expected);
   }
   engine::QuantileSketch endurance;
   engine::QuantileSketch cycle;
-  std::vector<engine::QuantileSketch> capacity;
+  std::vector<CapacitySketch> capacity;
   void merge(const ShiftSketches& other) {
     endurance.merge(other.endurance);
     cycle.merge(other.cycle);
@@ -44,7 +45,7 @@ struct ShiftSketches {
   void seal() {
     endurance.seal();
     cycle.seal();
-    for (engine::QuantileSketch& s : capacity) s.seal();
+    for (CapacitySketch& s : capacity) s.seal();
   }
 };
 
@@ -221,11 +222,10 @@ class ShiftRun {
       }
       for (std::uint64_t count : tally.exhausted)
         out.fraction_exhausted.push_back(static_cast<double>(count) / static_cast<double>(workers_));
-      for (std::size_t t = 0; t < times_.size(); ++t) {
-        const PercentileValues raw =
-            exact_ ? exact[columns * j + 2 + t] : sketch_values(total.sketches[j].capacity[t]);
-        out.capacity.push_back(with_exhausted(raw, workers_, tally.exhausted[t]));
-      }
+      for (std::size_t t = 0; t < times_.size(); ++t)
+        out.capacity.push_back(exact_
+                                   ? with_exhausted(exact[columns * j + 2 + t], workers_, tally.exhausted[t])
+                                   : total.sketches[j].capacity[t].percentiles(workers_, tally.exhausted[t]));
       if (exact_) {
         out.endurance_s = exact[columns * j];
         out.exhausted_cycle = exact[columns * j + 1];
@@ -235,7 +235,7 @@ class ShiftRun {
         out.exhausted_cycle = sketch_values(s.cycle);
         summary.quantile_rank_error_bound = std::max(
             {summary.quantile_rank_error_bound, s.endurance.rank_error_bound(), s.cycle.rank_error_bound()});
-        for (const engine::QuantileSketch& c : s.capacity)
+        for (const CapacitySketch& c : s.capacity)
           summary.quantile_rank_error_bound =
               std::max(summary.quantile_rank_error_bound, c.rank_error_bound());
       }

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include "engine/quantile_sketch.hpp"
+#include "engine/reduce_workers.hpp"
 #include "models/three_compartment_model.hpp"
 #include "studies/input/input_error.hpp"
 #include "studies/input/reporting_times.hpp"
@@ -19,6 +21,9 @@ namespace ergopop::studies {
 namespace {
 
 constexpr double kBytesPerValue = 8.0;
+// What one QuantileSketch reserves (engine/quantile_sketch.cpp): level 0 (k + 1), the merge scratch
+// (1.5·k + 1) and the radix keys (2·(k + 1)), about 4.5·k doubles.
+constexpr double kSketchReservedValues = 4.5 * static_cast<double>(engine::kDefaultSketchCapacity);
 // Headroom left to the system and to what the estimate does not count (tables, buffers, the output text).
 constexpr double kUsableMemoryFraction = 0.75;
 
@@ -74,9 +79,16 @@ StudySize estimate_study_size(const Study& study, std::uint64_t workers) {
   size.three_compartment_segments =
       static_cast<double>(kTableLoads) * s * static_cast<double>(three_compartment_joints);
   const bool load_history = needs_general_fatigue_path(study);
-  const double stored =
-      load_history ? n * j * (r + 1) : std::min(n, static_cast<double>(kExactQuantileWorkerLimit)) * j * 2;
-  size.memory_bytes = kBytesPerValue * (stored + g * r);
+  const OutcomeForm form = load_history ? OutcomeForm::sampled_capacity : OutcomeForm::decay_rate;
+  double kept = 0.0;  // doubles stored per worker, or held by the sketches
+  if (population_run_is_exact(form, workers, size.joints, size.reporting_times)) {
+    kept = n * j * (load_history ? r + 1 : 2);
+  } else {
+    const double sketches_per_joint = load_history ? r + 2 : 3;
+    const double accumulators = 2.0 * static_cast<double>(engine::kBlocksPerWave) + 1.0;
+    kept = sketches_per_joint * j * accumulators * kSketchReservedValues;
+  }
+  size.memory_bytes = kBytesPerValue * (kept + g * r);
   return size;
 }
 

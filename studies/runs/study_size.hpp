@@ -7,14 +7,21 @@
 //      cycle under a schedule, G grid cells (strength σ × (MET σ + reduction σ) per joint),
 //   work    = (N + G) × J × (S + R)                 segment evaluations (closed form or scaled history)
 //   3CC     = 257 × S × (joints with a 3CC model)   CVODE segments to tabulate the 3CC outcome
-//   memory  = 8 B × N × J × (R + 1) for a load history (every worker's endurance and capacities stored),
-//             8 B × min(N, 2·10⁷) × J × 2 for a held posture (exact quantiles, then the streaming sketch),
+//   memory  = 8 B × N × J × (R + 1) for a load history while N × J × (R + 1) ≤ 5·10⁷ (every worker's
+//             endurance and capacities stored: exact quantiles), 8 B × N × J × 2 for a held posture under
+//             the Ma closed form while N ≤ 2·10⁷ (studies/runs/population_run.hpp, population_run_is_exact);
+//             beyond, the streaming sketches instead, independent of N:
+//             Q × J × (2·64 + 1) × 8 B × 4.5·8192, with Q = R + 2 sketches per joint for a load history
+//             (endurance, reduction, one per reporting time) and 3 for the closed form, in each of the
+//             2·kBlocksPerWave block accumulators reduce_workers keeps at most plus the total, each sketch
+//             reserving 4.5·k doubles (engine/quantile_sketch.cpp: level 0, merge scratch, radix keys; an
+//             upper bound of what a block of 4096 workers touches);
 //             plus 8 B × G × R.
 //
 // The limits: work ≤ 2·10¹¹ (about an hour on two cores: one core evaluates 3–4·10⁷ per second, measured
 // with `ergopop run drilling --workers 2000000 --threads 1`, 1.2 s, and drilling_work_rest at 10⁵ workers,
 // 0.5 s), 3CC ≤ 257 × 1000 (about 40 s: the 0.5 s phases, 257 × 3600 segments, took 140 s), memory
-// ≤ three quarters of the machine's physical memory (and the load-history store of population_run.hpp).
+// ≤ three quarters of the machine's physical memory.
 #include <cstdint>
 
 #include "studies/input/study.hpp"

@@ -221,10 +221,6 @@ TEST(ScheduledPopulation, RunRejectsBadInputWithAClearMessage) {
   no_work.task.schedule->work_s = 0;  // the parser refuses this; a Study built in code may not
   EXPECT_NE(run_error(no_work).find("task.schedule needs work_s > 0"), std::string::npos)
       << run_error(no_work);
-
-  Study huge = resolve_study("drilling_work_rest");
-  huge.workers = 100'000'000;
-  EXPECT_NE(run_error(huge).find("run fewer workers"), std::string::npos) << run_error(huge);
 }
 
 }  // namespace

@@ -44,6 +44,23 @@ TEST(StudySize, WorkRestByHand) {
   EXPECT_EQ(error_of(resolve_study("drilling_work_rest"), 1'000'000), "");
 }
 
+TEST(StudySize, WorkRestBeyondTheExactLimitStreamsInMemoryIndependentOfTheWorkers) {
+  // drilling_work_rest with the estimate's R = 8: exact while N × 2 × 9 ≤ 5·10⁷
+  // (kLoadHistoryExactValueLimit), N ≤ 2 777 777; beyond, Q = R + 2 = 10 sketches per joint in 2·64 + 1
+  // accumulators of 4.5 × 8192 doubles each (study_size.hpp), whatever N: 12 500 001 workers (the first the
+  // old store limit of 2·10⁸ values, 2 × 8 per worker, refused) and 10× that need the same, and neither is
+  // refused.
+  const Study study = resolve_study("drilling_work_rest");
+  const double grid = 60.0 * 8;
+  EXPECT_DOUBLE_EQ(estimate_study_size(study, 2'777'777).memory_bytes, 8.0 * (2'777'777.0 * 2 * 9 + grid));
+  const double streaming = 8.0 * (10.0 * 2 * 129 * 4.5 * 8192 + grid);  // 0.68 GB
+  EXPECT_DOUBLE_EQ(estimate_study_size(study, 2'777'778).memory_bytes, streaming);
+  EXPECT_DOUBLE_EQ(estimate_study_size(study, 12'500'001).memory_bytes, streaming);
+  EXPECT_DOUBLE_EQ(estimate_study_size(study, 125'000'010).memory_bytes, streaming);
+  EXPECT_EQ(error_of(study, 12'500'001), "");
+  EXPECT_EQ(error_of(study, 125'000'010), "");
+}
+
 TEST(StudySize, RunawaySchedulesAreRefusedWithTheEstimate) {
   // The case: a 1 ms work–rest schedule at the default population (about 10 hours before).
   Study study = resolve_study("drilling_work_rest");
