@@ -35,7 +35,8 @@ inline constexpr std::uint64_t kExactQuantileWorkerLimit = 20'000'000;
 // below it.
 inline constexpr std::uint64_t kLoadHistoryExactValueLimit = 50'000'000;
 
-// Whether a run keeps every worker's outcome (exact quantiles, figure histograms) rather than sketches.
+// Whether a run keeps every worker's outcome (exact quantiles, figure histograms) rather than sketches;
+// `form` decay_rate or sampled_capacity (a task of phases has its own limit, studies/runs/shift_run.hpp).
 [[nodiscard]] bool population_run_is_exact(
     OutcomeForm form, std::uint64_t workers, std::size_t joints, std::size_t reporting_times,
     std::uint64_t load_history_exact_values = kLoadHistoryExactValueLimit);
