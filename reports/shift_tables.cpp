@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 
 #include "engine/report_percentiles.hpp"
+#include "models/three_compartment_model.hpp"
 #include "reports/percentile_names.hpp"
 #include "reports/program_version.hpp"
+#include "studies/pipeline/phase_compartment_fatigue.hpp"
 
 namespace ergopop::reports {
 
@@ -129,6 +131,19 @@ TableDocument shift_document(const RunResult& result) {
                   s.source, s.seed, shift.workers, s.task.phases.size(), shift.cycle_s, shift.cycles,
                   shift.duration_s, s.task.reporting_interval_s, shift.quantile_method));
   doc.notes.push_back(fmt::format("Strength: {}", result.strength_provenance));
+  for (const OutcomeJointSpec& joint : s.joints)
+    if (is_three_compartment(joint.fatigue_model))
+      doc.notes.push_back(fmt::format(
+          "Joint `{}`: {} (Xia & Frey-Law's three-compartment model{}) through its ideal-gain reduction, not "
+          "integrated: M_A follows the relative load while resting units remain, so the capacity "
+          "M_A + M_R = 1 − M_F follows dM_F/dt = F·f − R_eff·M_F step by step, one affine map per frame "
+          "(studies/pipeline/phase_compartment_fatigue.hpp). The full model, with its controller gains "
+          "L_D = L_R = 10 s⁻¹, fatigues slightly less: by about (F/L_D)·(f + M_F) of MVC, F/L_D = 0.18 % at "
+          "the shoulder. HS(t)/HS_max below reads M_A + M_R.",
+          joint.label, joint.fatigue_model,
+          joint.fatigue_model == models::ThreeCompartmentModel::kNameWithRestMultiplier
+              ? ", with Looft et al.'s rest multiplier r"
+              : ""));
   TableSection bands{"HS(t)/HS_max over the task", {}, {}};
   bands.notes.push_back(
       "Percentiles of the normalized strength HS(t)/HS_max = F_cem(t)/MVC over the population at each "

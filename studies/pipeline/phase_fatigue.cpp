@@ -11,9 +11,6 @@ namespace ergopop::studies {
 namespace {
 
 constexpr double kSecondsPerMinute = 60.0;
-// Relative slack on times, so that a reporting time that is a whole number of cycles up to rounding falls at
-// the start of that cycle.
-constexpr double kTimeTolerance = 1e-9;
 // exp(x) for 0 ≤ x ≤ 2⁻⁶ by its Taylor polynomial of degree 7: the remainder x⁸/8! < 9e-20 is below the
 // rounding of the result. A motion frame's f·Δt/(60 m) is of order 1e-4.
 constexpr double kSmallExponent = 0.015625;
@@ -43,45 +40,7 @@ inline double larger(double current, double candidate) noexcept {
 
 PhaseFatigueEvaluator::PhaseFatigueEvaluator(const Study& study, const PhaseTaskModel& model,
                                              std::span<const double> times_s)
-    : model_(&model),
-      duration_s_(study.task.duration_s),
-      cycle_s_(model.cycle_s()),
-      times_s_(times_s.begin(), times_s.end()) {
-  const double cycles = duration_s_ / cycle_s_;
-  full_cycles_ = static_cast<std::uint64_t>(std::floor(cycles + kTimeTolerance));
-  partial_s_ = duration_s_ - static_cast<double>(full_cycles_) * cycle_s_;
-  if (partial_s_ <= duration_s_ * kTimeTolerance) partial_s_ = 0.0;
-  // Each reporting time's cycle and offset; the distinct offsets become probes.
-  std::vector<double> offsets;
-  std::vector<std::uint64_t> cycle_of;
-  for (double t : times_s_) {
-    std::uint64_t q = static_cast<std::uint64_t>(std::floor(t / cycle_s_ + kTimeTolerance));
-    double r = t - static_cast<double>(q) * cycle_s_;
-    if (r < cycle_s_ * kTimeTolerance) r = 0.0;
-    if (q > full_cycles_) q = full_cycles_;
-    offsets.push_back(r);
-    cycle_of.push_back(q);
-  }
-  std::vector<double> sorted = offsets;
-  sorted.push_back(partial_s_);
-  std::sort(sorted.begin(), sorted.end());
-  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  probe_offset_s_ = sorted;
-  const std::vector<double>& start = model.step_start_s();
-  for (double r : probe_offset_s_) {
-    const auto after = std::upper_bound(start.begin(), start.end() - 1, r);
-    probe_step_.push_back(after == start.begin() ? 0 : static_cast<std::size_t>(after - start.begin()) - 1);
-  }
-  const auto probe_of = [this](double r) {
-    return static_cast<std::size_t>(std::lower_bound(probe_offset_s_.begin(), probe_offset_s_.end(), r) -
-                                    probe_offset_s_.begin());
-  };
-  for (std::size_t t = 0; t < offsets.size(); ++t) {
-    time_probe_.push_back(probe_of(offsets[t]));
-    time_cycle_.push_back(cycle_of[t]);
-  }
-  end_probe_ = probe_of(partial_s_);
-}
+    : CycleReporting(study.task.duration_s, model, times_s), model_(&model) {}
 
 CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoefficients& body,
                                              double inv_strength, double inv_m_s, double recovery_per_s,
@@ -185,47 +144,13 @@ ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoeffici
   return finish(j, body, inv_strength, inv_m_s, recovery_per_s, cycle, probes, capacity_out);
 }
 
-ShiftOutcome PhaseFatigueEvaluator::no_strength(std::span<double> capacity_out) const noexcept {
-  ShiftOutcome out;
-  out.endurance_s = 0.0;
-  out.exhausted_cycle = 1.0;
-  for (std::size_t t = 0; t < time_cycle_.size(); ++t)
-    capacity_out[t] = times_s_[t] > 0.0 ? kExhaustedCapacity : 1.0;
-  return out;
-}
-
 ShiftOutcome PhaseFatigueEvaluator::finish(std::size_t j, const TorqueCoefficients& body, double inv_strength,
                                            double inv_m_s, double recovery_per_s, const CycleProbe& cycle,
                                            std::span<const CycleProbe> probes,
                                            std::span<double> capacity_out) const noexcept {
-  ShiftOutcome out;
-  const std::size_t times = time_cycle_.size();
-  // The first cycle that starts at or below its critical capacity (the cut last one has its own).
-  std::uint64_t n = models::first_exhausted_cycle(cycle.map, cycle.critical, full_cycles_);
-  const std::uint64_t cycles = full_cycles_ + (partial_s_ > 0.0 ? 1 : 0);
-  if (n == full_cycles_ && partial_s_ > 0.0 &&
-      !(models::cycle_start_capacity(cycle.map, n) <= probes[end_probe_].critical))
-    n = cycles;
-  // The exact pass in that cycle; rounding can put the crossing one cycle later.
-  for (std::uint64_t tries = 0; n < cycles && tries < 2; ++n, ++tries) {
-    const double limit_s = n == full_cycles_ ? partial_s_ : cycle_s_;
-    const double within = exhaustion_in_cycle(j, body, inv_strength, inv_m_s, recovery_per_s,
-                                              models::cycle_start_capacity(cycle.map, n), limit_s);
-    if (std::isfinite(within)) {
-      out.endurance_s = static_cast<double>(n) * cycle_s_ + within;
-      out.exhausted_cycle = static_cast<double>(n + 1);
-      break;
-    }
-  }
-  for (std::size_t t = 0; t < times; ++t) {
-    if (out.endurance_s < times_s_[t]) {
-      capacity_out[t] = kExhaustedCapacity;
-      continue;
-    }
-    const CycleProbe& probe = probes[time_probe_[t]];
-    capacity_out[t] = probe.map(models::cycle_start_capacity(cycle.map, time_cycle_[t]));
-  }
-  return out;
+  return outcome(cycle, probes, capacity_out, [&](double c, double limit_s) {
+    return exhaustion_in_cycle(j, body, inv_strength, inv_m_s, recovery_per_s, c, limit_s);
+  });
 }
 
 void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,

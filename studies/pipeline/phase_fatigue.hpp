@@ -15,9 +15,7 @@
 // c_crit of the run is (max_k f_k·exp(ΔI_k/(60 m)) − b_run)/a_run, and exp(f·Δt/(60 m)) of a motion frame
 // (an argument below 2⁻⁶) is a degree-7 Taylor polynomial, exact to rounding: no transcendental per frame.
 //
-// Exhausted means the first time the capacity HS(t)/HS_max falls to the relative load being held; a worker's
-// capacity after that is not reported (the model stops being valid there): capacity_out holds
-// kExhaustedCapacity for every reporting time past the endurance.
+// Exhausted, the probes and the reporting times: studies/pipeline/cycle_reporting.hpp.
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -25,34 +23,18 @@
 
 #include "models/cyclic_capacity.hpp"
 #include "studies/input/study.hpp"
+#include "studies/pipeline/cycle_reporting.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
 
 namespace ergopop::studies {
 
-// The capacity cell of a worker exhausted by that reporting time (below every real capacity, which is > 0).
-inline constexpr double kExhaustedCapacity = -1.0;
-
-// The map from the cycle's start to one reporting offset, and the critical start capacity up to there.
-struct CycleProbe {
-  models::AffineCapacityMap map;
-  double critical = -std::numeric_limits<double>::infinity();
-};
-
-struct ShiftOutcome {
-  double endurance_s = std::numeric_limits<double>::infinity();      // ∞: not exhausted within the task
-  double exhausted_cycle = std::numeric_limits<double>::infinity();  // 1-based cycle of exhaustion, or ∞
-};
-
-class PhaseFatigueEvaluator {
+class PhaseFatigueEvaluator : public CycleReporting {
  public:
   // `times_s`: the reporting times (studies/input/reporting_times.hpp). `model` must outlive this.
   PhaseFatigueEvaluator(const Study& study, const PhaseTaskModel& model, std::span<const double> times_s);
 
   [[nodiscard]] const PhaseTaskModel& model() const { return *model_; }
-  [[nodiscard]] std::size_t probe_count() const { return probe_offset_s_.size(); }
-  [[nodiscard]] std::size_t time_count() const { return time_cycle_.size(); }
-  [[nodiscard]] double duration_s() const { return duration_s_; }
 
   // Joint j of `worker`: endurance, exhausted cycle, and its capacity at each reporting time (size
   // time_count(), kExhaustedCapacity once exhausted). `probes`: the caller's scratch, size ≥ probe_count().
@@ -87,24 +69,12 @@ class PhaseFatigueEvaluator {
                                     double inv_m_s, double recovery_per_s, const CycleProbe& cycle,
                                     std::span<const CycleProbe> probes,
                                     std::span<double> capacity_out) const noexcept;
-  [[nodiscard]] ShiftOutcome no_strength(std::span<double> capacity_out) const noexcept;
   // The exact time of exhaustion within a cycle that starts at capacity c and lasts `limit_s`, or ∞.
   [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body, double inv_strength,
                                            double inv_m_s, double recovery_per_s, double c,
                                            double limit_s) const noexcept;
 
   const PhaseTaskModel* model_;
-  double duration_s_ = 0.0;
-  double cycle_s_ = 0.0;
-  std::uint64_t full_cycles_ = 0;  // cycles that run whole
-  double partial_s_ = 0.0;         // the last cycle's length when the shift cuts it, else 0
-  // Probes sorted by offset: the offset, the step it falls in; probe of each reporting time and its cycle.
-  std::vector<double> probe_offset_s_;
-  std::vector<std::size_t> probe_step_;
-  std::vector<std::size_t> time_probe_;
-  std::vector<std::uint64_t> time_cycle_;
-  std::vector<double> times_s_;
-  std::size_t end_probe_ = 0;  // the probe at the cut cycle's end (partial_s_ > 0)
 };
 
 }  // namespace ergopop::studies

@@ -7,7 +7,6 @@
 
 #include "models/dynamic_torque_basis.hpp"
 #include "models/joint_table.hpp"
-#include "models/ma_fatigue_model.hpp"
 #include "models/ma_recovery_model.hpp"
 #include "models/single_subject_torque_angle.hpp"
 #include "models/static_torque_basis.hpp"
@@ -21,11 +20,6 @@ namespace {
 // What a task of phases cannot run yet, refused at the joint's entry rather than approximated.
 void check_supported(const Study& study) {
   for (const OutcomeJointSpec& spec : study.joints) {
-    if (spec.fatigue_model != models::MaFatigueModel::kName &&
-        spec.fatigue_model != models::MaRecoveryModel::kName)
-      throw InputError(spec.source_location + ": joint '" + spec.label + "': fatigue_model '" +
-                       spec.fatigue_model +
-                       "' is not supported for a task of phases yet; use ma or ma_recovery");
     if (spec.strength.model == "anderson_2007")
       throw InputError(spec.source_location + ": joint '" + spec.label +
                        "': strength anderson_2007 depends on the joint's angle and rate, which a task of "

@@ -45,7 +45,7 @@ struct CycleSegment {
 class PhaseTaskModel {
  public:
   // Throws InputError (naming the study's place) for what a task of phases does not support: a published
-  // strength that depends on the posture (anderson_2007), a three-compartment fatigue model.
+  // strength that depends on the posture (anderson_2007).
   explicit PhaseTaskModel(const Study& study);
 
   [[nodiscard]] const StaticTaskModel& strengths() const { return *strengths_; }
@@ -63,7 +63,8 @@ class PhaseTaskModel {
   [[nodiscard]] const std::vector<TorqueCoefficients>& coefficients(std::size_t j) const {
     return coefficients_[j];
   }
-  // Joint j's fatigue model has recovery in rest ("ma_recovery"); else "ma": rests keep the capacity.
+  // Joint j's fatigue model has recovery in rest ("ma_recovery"); else "ma": rests keep the capacity (a
+  // three-compartment joint is evaluated by studies/pipeline/phase_compartment_fatigue.hpp instead).
   [[nodiscard]] bool recovers(std::size_t j) const { return recovers_[j]; }
   // Joint j's recovery rate R in rest (min⁻¹): the study's recovery_rate_per_min, else Ma et al. 2010's
   // (models/ma_recovery_model.hpp); 0 under "ma".

@@ -16,6 +16,7 @@
 #include "engine/task_arena.hpp"
 #include "engine/type7_quantiles.hpp"
 #include "studies/input/reporting_times.hpp"
+#include "studies/pipeline/phase_compartment_fatigue.hpp"
 #include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
@@ -89,7 +90,8 @@ class ShiftRun {
         workers_(workers),
         seed_(study.seed),
         target_fraction_(study.task.work_rest_target ? study.task.work_rest_target->strength_fraction : 0.0),
-        times_(reporting_times(study.task)) {
+        times_(reporting_times(study.task)),
+        compartment_(study, phases_.model(), times_) {
     const std::uint64_t per_worker = evaluator.joint_count() * (times_.size() + 2);
     exact_ = workers <= exact_value_limit / std::max<std::uint64_t>(per_worker, 1);
     if (exact_)
@@ -116,8 +118,9 @@ class ShiftRun {
     return tally;
   }
 
-  // Eight workers at a time (PhaseFatigueEvaluator::evaluate_batch); each joint's tally and sketches still
-  // take the workers in index order.
+  // Eight workers at a time (PhaseFatigueEvaluator::evaluate_batch, or
+  // PhaseCompartmentFatigueEvaluator::evaluate_batch for a three-compartment joint); each joint's tally and
+  // sketches still take the workers in index order.
   void accumulate(std::uint64_t first, std::uint64_t end, ShiftTally& tally) {
     // The block's scratch, allocated before its loop.
     const std::size_t time_count = times_.size();
@@ -134,7 +137,11 @@ class ShiftRun {
       std::array<bool, kWorkerBatch> meets;
       meets.fill(true);
       for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
-        evaluator_.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes, tally.capable[j]);
+        // Per joint its fatigue model's kernel: Ma's, or the 3CC's ideal-gain reduction.
+        if (compartment_.evaluates(j))
+          compartment_.evaluate_batch(j, batch, lanes, probes, capacity, outcomes, tally.capable[j]);
+        else
+          evaluator_.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes, tally.capable[j]);
         JointTally& t = tally.joints[j];
         for (std::size_t l = 0; l < lanes; ++l) {
           const ShiftOutcome& out = outcomes[l];
@@ -251,6 +258,8 @@ class ShiftRun {
   const std::uint64_t seed_;
   const double target_fraction_;
   const std::vector<double> times_;
+  // The three-compartment joints' kernel (the same probes and reporting times as phases_).
+  const PhaseCompartmentFatigueEvaluator compartment_;
   bool exact_ = true;
   std::vector<StoredShift> stored_;
 };

@@ -77,9 +77,8 @@ TEST(PhaseTaskParser, ErrorsNameTheirPlace) {
             "s.yaml:6:7: task.phases: unknown phase 'pause'; expected hold, motion or rest");
   EXPECT_EQ(error_of(replaced(base, "- rest: {duration_s: 10}", "- motion: {file: missing.csv}")),
             "s.yaml:6:22: motion file 'missing.csv' does not exist (paths are relative to the study file)");
-  const std::string e = error_of(replaced(base, "ma_recovery", "three_compartment"));
-  EXPECT_NE(e.find("s.yaml:"), std::string::npos) << e;
-  EXPECT_NE(e.find("not supported for a task of phases yet"), std::string::npos) << e;
+  // The three-compartment models run for phases (studies/pipeline/phase_compartment_fatigue.hpp).
+  EXPECT_EQ(error_of(replaced(base, "ma_recovery", "three_compartment_r")), "no error");
   EXPECT_NE(error_of(replaced(base, "  cycle: {shift_s: 100}\n",
                               "  cycle: {shift_s: 100}\n  state: {posture_deg: {}}\n"))
                 .find("task.state and task.phases are exclusive"),

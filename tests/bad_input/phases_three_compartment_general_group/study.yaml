@@ -1,4 +1,5 @@
-# The three-compartment model over a task of phases is not supported yet: refused, not approximated.
+# The 3CC over a task of phases has parameters per region only: muscle group general is refused, naming the
+# joint's line, as on the held route.
 name: t
 task:
   reporting_interval_s: 10
@@ -10,7 +11,7 @@ population:
 joints:
   - label: shoulder
     joint: right_shoulder_flexion
-    muscle_group: shoulder
+    muscle_group: general
     strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3, cv: 0.2}
     fatigue_model: three_compartment
 workers: 10
