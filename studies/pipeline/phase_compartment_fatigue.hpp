@@ -17,17 +17,20 @@
 // Every step map is increasing in c, so a cycle exhausts iff it starts at or below its critical capacity,
 // the largest over work steps of both conditions mapped back to the cycle's start, and the cycle map has
 // 0 < A < 1 (A = 1 only without any time) with its fixed point ≤ 1 (every c* ≤ 1): the assumptions of
-// models::first_exhausted_cycle. Within a run of work steps the maps are kept scaled by the run's product,
-// u = 1/Πg and v = (the run's offset)·u, so that a condition c ≤ f reads x ≤ f·u − v at the run's start x:
+// models::first_exhausted_cycle. Within a run of work steps the run's map x ↦ α·x + β (x the capacity at the
+// run's start) is kept as u = 1/α, v = β/α, so that a condition c ≤ f reads x ≤ f·u − v and u is the same
+// for every worker (a run is closed and a new one begun before u passes 1e100, so it never overflows):
 // per frame a few multiply-adds, no division or transcendental.
 //
-// Validity and error: exact for the 3CC's equations in the limit of infinite gains L_D, L_R. With the
-// repository's finite gains (10 s⁻¹, models/three_compartment_parameters.hpp) M_A lags f by ~1/L_D = 0.1 s
-// and settles at f·L_D/(L_D + F), so the full model fatigues by a factor ~F/L_D (< 0.2 %) less; measured
-// against CVODE on the expanded history (tests/studies/pipeline/phase_compartment_fatigue_test.cpp): the
-// endurance of a sustained hold within 0.5 %, capacities of a motion-and-rest cycle within 1e-3.
-// Parameters F, R, r belong to the joint's region (three_compartment_region_of, as the held route), so
-// workers differ by f alone.
+// Validity and error: exact for the 3CC's equations in the limit of infinite gains L_D, L_R (the reduction
+// holds while M_R > 0, i.e. until exhaustion). With the repository's finite gains (10 s⁻¹,
+// models/three_compartment_parameters.hpp) M_A follows f ~1/L_D = 0.1 s late and settles at f·L_D/(L_D + F),
+// so the full model fatigues less by about (F/L_D)·(f + M_F) of MVC (F/L_D = 0.18 % at the shoulder).
+// Measured against CVODE on the expanded history: capacities within 1.6e-3 of MVC over a motion-and-rest
+// cycle (the gap shrinks as 1/L_D), endurances 0.1 s + 0.28–0.36 % shorter for a held phase
+// (tests/studies/pipeline/phase_compartment_fatigue_test.cpp,
+// tests/studies/runs/phase_compartment_run_test.cpp). Parameters F, R, r belong to the joint's region
+// (three_compartment_region_of, as the held route), so workers differ by f alone.
 #include <array>
 #include <cstdint>
 #include <span>
