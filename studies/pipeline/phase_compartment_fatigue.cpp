@@ -115,7 +115,8 @@ void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
       continue;
     }
     // A run of work steps from the map (a0, b0), scaled: the capacity x at the run's start becomes
-    // (x + v)/u, and a condition c ≤ f reads x ≤ f·u − v; run_max is the largest such bound.
+    // (x + v)/u, and a condition c ≤ f reads x ≤ f·u − v; run_max is the largest such bound over the steps'
+    // ends (a step's start never exhausts unless its end does: phase_compartment_fatigue.hpp).
     std::array<double, L> a0 = a;
     std::array<double, L> b0 = b;
     double u = 1.0;
@@ -138,7 +139,7 @@ void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
         for (std::size_t l = 0; l < L; ++l) {
           const double f = load_of(s, l);
           const double vp = v[l] + u * (lift - lift * joint.fatigue_per_recovery * f);
-          const double bound = larger(larger(run_max[l], f * u - v[l]), f * up - vp);
+          const double bound = larger(run_max[l], f * up - vp);
           probes[l * probe_count + p] = {{a0[l] / up, (b0[l] + vp) / up},
                                          larger(critical[l], (bound - b0[l]) / a0[l])};
         }
@@ -150,10 +151,9 @@ void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
         std::array<double, L> f;
         for (std::size_t l = 0; l < L; ++l) {
           f[l] = load_of(step, l);
-          const double at_start = f[l] * u - v[l];
           v[l] += u * (map.lift - map.load_lift * f[l]);
-          const double at_end = f[l] * (u * map.growth) - v[l];
-          const double bound = at_start > at_end ? at_start : at_end;
+          const double bound =
+              f[l] * (u * map.growth) - v[l];  // the step's end (phase_compartment_fatigue.hpp)
           run_max[l] = bound > run_max[l] ? bound : run_max[l];
         }
         u *= map.growth;

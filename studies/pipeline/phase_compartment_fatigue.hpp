@@ -14,8 +14,13 @@
 // its start toward c* (it can rise: the 3CC recovers during light work, unlike Ma), so a work step exhausts
 // the worker iff c_start ≤ f or c_end ≤ f; when c_start > f ≥ c_end the crossing is at
 //     t = ln((c_start − c*)/(f − c*))/R   (c* < c_end ≤ f there; c* ≥ f never crosses within the step).
+// The start condition is implied by the end one on every state reachable from a fresh muscle: with
+// θ = R/(F + R) (c* = θ at f = θ; the sustained threshold), a worker not yet exhausted has c > θ (a work
+// step of f ≥ θ keeps c > f ≥ θ until exhaustion, one of f < θ and a rest move c toward c* > θ), so
+// c_start ≤ f means f > θ, c* < θ < c_start and c falling: c_end < c_start ≤ f. The cycle pass therefore
+// takes the steps' ends only; the exact pass still returns a step's start when c_start ≤ f.
 // Every step map is increasing in c, so a cycle exhausts iff it starts at or below its critical capacity,
-// the largest over work steps of both conditions mapped back to the cycle's start, and the cycle map has
+// the largest over work steps of the end condition mapped back to the cycle's start, and the cycle map has
 // 0 < A < 1 (A = 1 only without any time) with its fixed point ≤ 1 (every c* ≤ 1): the assumptions of
 // models::first_exhausted_cycle. Within a run of work steps the run's map x ↦ α·x + β (x the capacity at the
 // run's start) is kept as u = 1/α, v = β/α, so that a condition c ≤ f reads x ≤ f·u − v and u is the same

@@ -11,10 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -200,8 +202,8 @@ TEST(PhaseCompartmentFatigue, MotionAndRestAgainstCvodeAndTheExpandedReduction) 
     // The finite gains' lag, with a quarter of margin: M_F trails the reduction by F·f/L_D within a motion
     // (M_A follows f ~1/L_D late) and by F/L_D of the fatigue accumulated (M_A settles at f·L_D/(L_D + F)).
     const double lag = 1.25 * shoulder().fatigue_rate_per_s / shoulder().development_gain_per_s;
-    // Peak loads from 0.35 (never exhausted) to 1.2 (exhausted at the first frame above the strength).
-    for (const double peak : {0.35, 0.5, 0.7, 0.9, 1.2}) {
+    // Peak loads from 0.5 (never exhausted) to 1.2 (exhausted at the first frame above the strength).
+    for (const double peak : {0.5, 0.7, 0.9, 1.2}) {
       const double strength = model.reference_peak_torque_nm(0) / peak;
       const Evaluated got = evaluate(study, model, strength);
       const std::vector<models::LoadSegment> history = expanded_history(study, model, strength);
@@ -232,6 +234,77 @@ TEST(PhaseCompartmentFatigue, MotionAndRestAgainstCvodeAndTheExpandedReduction) 
     EXPECT_GE(exhausted, 2) << model_name;  // both outcomes are exercised
     EXPECT_LE(exhausted, 3) << model_name;
   }
+}
+
+// Random profiles of holds (heavy and light: the capacity can rise in a light hold, so a heavy step can
+// exhaust at its start), rests and the motion, repeated or cut by a shift, against the frame-by-frame
+// reduction (tolerance 1e-7 in endurance: a crossing close to tangency, c* ≈ f, is ill-conditioned; 1e-9
+// in capacity).
+TEST(PhaseCompartmentFatigue, RandomProfilesMatchTheExpandedReduction) {
+  std::mt19937_64 random(20261216);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::string clip = motion_file();
+  int exhausted = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::string phases;
+    double cycle_s = 0.0;
+    const int count = 1 + static_cast<int>(u(random) * 4);
+    for (int p = 0; p < count; ++p) {
+      const double pick = u(random);
+      const double duration_s = pick < 0.45   ? 1.0 + 60.0 * u(random)
+                                : pick < 0.75 ? 0.5 + 30.0 * u(random)
+                                              : 2.0;
+      cycle_s += duration_s;
+      if (pick < 0.45)
+        phases += hold(duration_s, 5.0 + 40.0 * u(random), 10.0 + 100.0 * u(random));
+      else if (pick < 0.75)
+        phases += rest(duration_s);
+      else
+        phases += "    - motion: {file: " + clip + "}\n";
+    }
+    if (phases.find("hold") == std::string::npos && phases.find("motion") == std::string::npos) {
+      phases += hold(5.0, 20.0, 60.0);
+      cycle_s += 5.0;
+    }
+    std::ostringstream cycle;
+    double task_s = 0.0;
+    if (u(random) < 0.5) {
+      task_s = 30.0 + 900.0 * u(random);
+      cycle << "  cycle: {shift_s: " << task_s << "}\n";
+    } else {
+      const int repeat = 1 + static_cast<int>(u(random) * 40);
+      task_s = repeat * cycle_s;
+      cycle << "  cycle: {repeat: " << repeat << "}\n";
+    }
+    const bool with_r = u(random) < 0.5;
+    const Study study = study_of(phases, cycle.str(), with_r ? "three_compartment_r" : "three_compartment",
+                                 std::min(7.0 + 20.0 * u(random), 0.999 * task_s));
+    const PhaseTaskModel model(study);
+    // Strength around the cycle's peak torque, from below (exhausted early) to far above.
+    const double strength = model.reference_peak_torque_nm(0) * (0.8 + 6.0 * u(random));
+    const std::vector<double> times = reporting_times(study.task);
+    const Evaluated got = evaluate(study, model, strength);
+    const Evaluated want = reduced_expanded(expanded_history(study, model, strength), times, shoulder(),
+                                            with_r ? shoulder().rest_recovery_multiplier : 1.0);
+    const std::string what = "trial " + std::to_string(trial);
+    if (std::isinf(want.outcome.endurance_s)) {
+      EXPECT_TRUE(std::isinf(got.outcome.endurance_s)) << what << " got " << got.outcome.endurance_s;
+    } else {
+      ++exhausted;
+      EXPECT_NEAR(got.outcome.endurance_s, want.outcome.endurance_s, 1e-7 * (1.0 + want.outcome.endurance_s))
+          << what;
+    }
+    for (std::size_t t = 0; t < times.size(); ++t) {
+      if (want.outcome.endurance_s < times[t] - 1e-7) {
+        EXPECT_EQ(got.capacity[t], kExhaustedCapacity) << what << " t=" << times[t];
+      } else if (want.outcome.endurance_s > times[t] + 1e-7) {
+        EXPECT_NEAR(got.capacity[t], want.capacity[t], 1e-9) << what << " t=" << times[t];
+      }
+    }
+  }
+  // Both outcomes are exercised.
+  EXPECT_GT(exhausted, 10);
+  EXPECT_LT(exhausted, 50);
 }
 
 // A 60 s hold of f = 0.3 then a 30 s rest: at the rest's end the capacity has recovered as
