@@ -3,7 +3,9 @@
 // then for every worker the torques, strength, relative load and fatigue of every frame and the aggregation.
 // The clip is generated here: 180 s at 100 Hz (18,000 frame steps) of reach, pick a 5 kg part, place it
 // overhead and return, repeated every 20 s, with the part's weight at the hand while it is held; two
-// reported joints (shoulder, elbow), 100,000 workers (the target: ≤ 10 s on 2 cores, benchmarks/README.md).
+// reported joints (shoulder, elbow), 100,000 workers (the target: ≤ 10 s on 2 cores, benchmarks/README.md);
+// under Ma (shoulder ma_recovery, elbow ma) and under the 3CC's ideal-gain reduction (shoulder
+// three_compartment_r, elbow three_compartment: studies/pipeline/phase_compartment_fatigue.hpp).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -46,7 +48,8 @@ std::string write_clip() {
   return path.string();
 }
 
-std::string study_text(const std::string& clip, std::uint64_t workers) {
+std::string study_text(const std::string& clip, std::uint64_t workers, const std::string& shoulder_model,
+                       const std::string& elbow_model) {
   return "name: assembly_bench\ntask:\n  reporting_interval_s: 10\n  phases:\n    - motion: {file: " + clip +
          "}\n"
          R"(population:
@@ -58,20 +61,22 @@ joints:
     joint: right_shoulder_flexion
     muscle_group: shoulder
     strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3047, cv: 0.2311}
-    fatigue_model: ma_recovery
+    fatigue_model: )" +
+         shoulder_model + R"(
   - label: elbow
     joint: right_elbow_flexion
     muscle_group: elbow
     strength: {model: calibrated, action: elbow_flexion, relative_load_at_mean: 0.0984, cv: 0.2458}
-workers: )" +
-         std::to_string(workers) + "\nseed: 11\n";
+    fatigue_model: )" +
+         elbow_model + "\nworkers: " + std::to_string(workers) + "\nseed: 11\n";
 }
 
-void BM_AssemblyMotionPopulation(benchmark::State& state) {
+void run_assembly(benchmark::State& state, const std::string& shoulder_model,
+                  const std::string& elbow_model) {
   const std::string clip = write_clip();
   const auto workers = static_cast<std::uint64_t>(state.range(0));
   const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(1));
-  const std::string text = study_text(clip, workers);
+  const std::string text = study_text(clip, workers, shoulder_model, elbow_model);
   for (auto _ : state) {
     const ergopop::studies::Study study = ergopop::studies::parse_study(text, "assembly_bench.yaml");
     ergopop::studies::RunResult result = ergopop::studies::run_study(study, options);
@@ -80,7 +85,22 @@ void BM_AssemblyMotionPopulation(benchmark::State& state) {
   ergopop::benchmarks::set_worker_counters(state, workers);
 }
 
+void BM_AssemblyMotionPopulation(benchmark::State& state) { run_assembly(state, "ma_recovery", "ma"); }
+
+void BM_AssemblyMotionPopulationThreeCompartment(benchmark::State& state) {
+  run_assembly(state, "three_compartment_r", "three_compartment");
+}
+
 BENCHMARK(BM_AssemblyMotionPopulation)
+    ->ArgNames({"workers", "threads"})
+    ->Args({100'000, 1})
+    ->Args({100'000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Iterations(1);
+
+BENCHMARK(BM_AssemblyMotionPopulationThreeCompartment)
     ->ArgNames({"workers", "threads"})
     ->Args({100'000, 1})
     ->Args({100'000, 2})
