@@ -14,11 +14,12 @@
 //       (∞ when not exhausted within its horizon) and the capacity at each reporting time. Endurance
 //       moments cover the workers exhausted within the horizon.
 //
-//   phases (OutcomeForm::phases) — a task of phases (holds, motions, rests, repeated over a shift): one
-//   worker
-//       at a time through studies/pipeline/phase_fatigue.hpp, which gives the endurance, the cycle of
-//       exhaustion and the capacity at each reporting time (kExhaustedCapacity once exhausted); the run
-//       (studies/runs/shift_run.hpp) streams them into a ShiftSummary.
+//   phases (OutcomeForm::phases) — a task of phases (holds, motions, rests, repeated over a shift): eight
+//       workers at a time through each joint's kernel, studies/pipeline/phase_fatigue.hpp under "ma" and
+//       "ma_recovery", studies/pipeline/phase_compartment_fatigue.hpp under the three-compartment models,
+//       which give the endurance, the cycle of exhaustion and the capacity at each reporting time
+//       (kExhaustedCapacity once exhausted); the run (studies/runs/shift_run.hpp) streams them into a
+//       ShiftSummary. studies/pipeline/phase_task_evaluators.hpp builds the set once per study.
 //
 // A new kind of task is a new evaluator here, never a new run.
 #include <cmath>
@@ -28,6 +29,7 @@
 #include <vector>
 
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
+#include "studies/pipeline/phase_compartment_fatigue.hpp"
 #include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/static_task_model.hpp"
 #include "studies/pipeline/worker_outcome.hpp"
@@ -45,9 +47,14 @@ class PopulationEvaluator {
   // The load histories of `histories`, one per joint of `model`, in its order (both must outlive the
   // evaluator). Throws std::invalid_argument when the counts differ.
   PopulationEvaluator(const StaticTaskModel& model, std::span<const JointFatigueEvaluator> histories);
-  // A task of phases (`phases` must outlive the evaluator).
-  explicit PopulationEvaluator(const PhaseFatigueEvaluator& phases)
-      : model_(&phases.model().strengths()), form_(OutcomeForm::phases), phases_(&phases) {}
+  // A task of phases: each joint under `compartment` when that kernel evaluates it (a three-compartment
+  // model), else under `phases` (both must outlive the evaluator and share the task model).
+  PopulationEvaluator(const PhaseFatigueEvaluator& phases,
+                      const PhaseCompartmentFatigueEvaluator& compartment)
+      : model_(&phases.model().strengths()),
+        form_(OutcomeForm::phases),
+        phases_(&phases),
+        compartment_(&compartment) {}
 
   [[nodiscard]] OutcomeForm form() const noexcept { return form_; }
   [[nodiscard]] const StaticTaskModel& model() const noexcept { return *model_; }
@@ -58,18 +65,16 @@ class PopulationEvaluator {
   // Phases: the evaluator (nullptr for the other forms).
   [[nodiscard]] const PhaseFatigueEvaluator* phases() const noexcept { return phases_; }
 
-  // Phases: joint j of `worker` over the whole task (see phase_fatigue.hpp). Allocation-free.
-  [[nodiscard]] ShiftOutcome evaluate_shift(std::size_t j, const WorkerDraws& worker,
-                                            std::span<CycleProbe> probes,
-                                            std::span<double> capacity_out) const noexcept {
-    return phases_->evaluate(j, worker, probes, capacity_out);
-  }
-  // Phases, eight workers at a time (PhaseFatigueEvaluator::evaluate_batch). Allocation-free.
+  // Phases, eight workers at a time (PhaseFatigueEvaluator::evaluate_batch or
+  // PhaseCompartmentFatigueEvaluator::evaluate_batch, by joint j's fatigue model). Allocation-free.
   void evaluate_shift_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                             std::span<CycleProbe> probes, std::span<double> capacity_out,
                             std::span<ShiftOutcome> out,
                             std::span<std::uint64_t> capable_per_step = {}) const noexcept {
-    phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step);
+    if (compartment_->evaluates(j))
+      compartment_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step);
+    else
+      phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step);
   }
 
   // Closed form: joint j's endurance and decay rate for the eight workers of `batch`. Allocation-free.
@@ -94,6 +99,7 @@ class PopulationEvaluator {
   OutcomeForm form_;
   std::span<const JointFatigueEvaluator> histories_;
   const PhaseFatigueEvaluator* phases_ = nullptr;
+  const PhaseCompartmentFatigueEvaluator* compartment_ = nullptr;
 };
 
 }  // namespace ergopop::studies

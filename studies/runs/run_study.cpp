@@ -2,8 +2,7 @@
 
 #include "studies/input/reporting_times.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
-#include "studies/pipeline/phase_fatigue.hpp"
-#include "studies/pipeline/phase_task_model.hpp"
+#include "studies/pipeline/phase_task_evaluators.hpp"
 #include "studies/pipeline/population_evaluator.hpp"
 #include "studies/pipeline/static_task_model.hpp"
 #include "studies/runs/percent_capable.hpp"
@@ -17,11 +16,9 @@ RunResult run_study(const Study& study, const engine::RunOptions& options, bool 
   if (study.task.has_phases()) {
     RunResult result;
     result.study = study;
-    const PhaseTaskModel model(study);
-    const std::vector<double> times = reporting_times(study.task);
-    const PhaseFatigueEvaluator phases(study, model, times);
-    result.strength_provenance = model.strengths().strength_provenance();
-    result.shift = run_shift_population(study, PopulationEvaluator(phases), study.workers, options);
+    const PhaseTaskEvaluators task(study);
+    result.strength_provenance = task.model.strengths().strength_provenance();
+    result.shift = run_shift_population(study, task.population, study.workers, options);
     if (study.task.work_rest_target)
       result.shift->work_rest = search_work_rest(study, study.workers, options);
     return result;

@@ -16,8 +16,8 @@
 #include "engine/task_arena.hpp"
 #include "engine/type7_quantiles.hpp"
 #include "studies/input/reporting_times.hpp"
-#include "studies/pipeline/phase_compartment_fatigue.hpp"
 #include "studies/pipeline/phase_fatigue.hpp"
+#include "studies/pipeline/phase_task_evaluators.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
 #include "studies/runs/capacity_sketch.hpp"
@@ -91,8 +91,7 @@ class ShiftRun {
         workers_(workers),
         seed_(study.seed),
         target_fraction_(study.task.work_rest_target ? study.task.work_rest_target->strength_fraction : 0.0),
-        times_(reporting_times(study.task)),
-        compartment_(study, phases_.model(), times_) {
+        times_(reporting_times(study.task)) {
     const std::uint64_t per_worker = evaluator.joint_count() * (times_.size() + 2);
     exact_ = workers <= exact_value_limit / std::max<std::uint64_t>(per_worker, 1);
     if (exact_)
@@ -138,11 +137,7 @@ class ShiftRun {
       std::array<bool, kWorkerBatch> meets;
       meets.fill(true);
       for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
-        // Per joint its fatigue model's kernel: Ma's, or the 3CC's ideal-gain reduction.
-        if (compartment_.evaluates(j))
-          compartment_.evaluate_batch(j, batch, lanes, probes, capacity, outcomes, tally.capable[j]);
-        else
-          evaluator_.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes, tally.capable[j]);
+        evaluator_.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes, tally.capable[j]);
         JointTally& t = tally.joints[j];
         for (std::size_t l = 0; l < lanes; ++l) {
           const ShiftOutcome& out = outcomes[l];
@@ -258,8 +253,6 @@ class ShiftRun {
   const std::uint64_t seed_;
   const double target_fraction_;
   const std::vector<double> times_;
-  // The three-compartment joints' kernel (the same probes and reporting times as phases_).
-  const PhaseCompartmentFatigueEvaluator compartment_;
   bool exact_ = true;
   std::vector<StoredShift> stored_;
 };
@@ -275,10 +268,8 @@ ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator&
 }
 
 ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options) {
-  const PhaseTaskModel model(study);
-  const std::vector<double> times = reporting_times(study.task);
-  const PhaseFatigueEvaluator phases(study, model, times);
-  return run_shift_population(study, PopulationEvaluator(phases), workers, options);
+  const PhaseTaskEvaluators task(study);
+  return run_shift_population(study, task.population, workers, options);
 }
 
 }  // namespace ergopop::studies

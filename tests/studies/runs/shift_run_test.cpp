@@ -14,7 +14,7 @@
 #include "models/joint_strength.hpp"
 #include "studies/input/reporting_times.hpp"
 #include "studies/input/study_parser.hpp"
-#include "studies/pipeline/phase_fatigue.hpp"
+#include "studies/pipeline/phase_task_evaluators.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
 #include "studies/runs/run_study.hpp"
@@ -152,12 +152,9 @@ TEST(ShiftRun, SameBytesForOneAndTwoThreads) {
 // (checked as the exact quantiles at p ± bound bracketing the sketch's), the counts exact.
 TEST(ShiftRun, StreamingSketchAgreesWithExactQuantiles) {
   const Study study = drilling_as_phases(20'000);
-  const PhaseTaskModel model(study);
-  const std::vector<double> times = reporting_times(study.task);
-  const PhaseFatigueEvaluator phases(study, model, times);
-  const PopulationEvaluator evaluator(phases);
-  const ShiftSummary exact = run_shift_population(study, evaluator, study.workers, quiet(2));
-  const ShiftSummary sketch = run_shift_population(study, evaluator, study.workers, quiet(2), 1);
+  const PhaseTaskEvaluators task(study);
+  const ShiftSummary exact = run_shift_population(study, task.population, study.workers, quiet(2));
+  const ShiftSummary sketch = run_shift_population(study, task.population, study.workers, quiet(2), 1);
   EXPECT_EQ(exact.quantile_method, "exact (Hyndman-Fan type 7)");
   EXPECT_NE(sketch.quantile_method, exact.quantile_method);
   EXPECT_GT(sketch.quantile_rank_error_bound, 0.0);
@@ -165,7 +162,7 @@ TEST(ShiftRun, StreamingSketchAgreesWithExactQuantiles) {
   for (std::size_t j = 0; j < exact.joints.size(); ++j) {
     EXPECT_EQ(sketch.joints[j].fraction_exhausted, exact.joints[j].fraction_exhausted);
     EXPECT_EQ(sketch.joints[j].exhausted, exact.joints[j].exhausted);
-    for (std::size_t t = 0; t < times.size(); ++t)
+    for (std::size_t t = 0; t < task.times.size(); ++t)
       for (std::size_t i = 0; i < engine::kReportPercentiles.size(); ++i) {
         const double e = exact.joints[j].capacity[t][i];
         const double k = sketch.joints[j].capacity[t][i];
