@@ -47,34 +47,37 @@ double action_direction(JointAction action) {
   }
 }
 
+PublishedStrengthLaw::Level PublishedStrengthLaw::level_at(double age_years) const noexcept {
+  const auto& ages = kAnderson2007GroupMidAgeYears;
+  Level out;
+  for (std::size_t g = 1; g < kAnderson2007AgeGroups; ++g)
+    if (std::abs(age_years - ages[g]) < std::abs(age_years - ages[out.nearest_group])) out.nearest_group = g;
+  out.mean = level_mean.front();
+  out.sd = level_sd.front();
+  if (age_years >= ages.back()) {
+    out.mean = level_mean.back();
+    out.sd = level_sd.back();
+  } else if (age_years > ages.front()) {
+    std::size_t lower = 0;
+    while (age_years > ages[lower + 1]) ++lower;
+    const double w = (age_years - ages[lower]) / (ages[lower + 1] - ages[lower]);
+    out.mean = level_mean[lower] + w * (level_mean[lower + 1] - level_mean[lower]);
+    out.sd = level_sd[lower] + w * (level_sd[lower + 1] - level_sd[lower]);
+  }
+  return out;
+}
+
 PublishedStrengthParts PublishedStrengthLaw::parts(double age_years, double stature_m,
                                                    double mass_kg) const noexcept {
   PublishedStrengthParts out;
   out.active_mean_nm = constant_nm + per_year_nm * age_years + per_m_nm * stature_m + per_kg_nm * mass_kg;
   out.active_sd_nm = sd_constant_nm;
   if (!has_level) return out;
-  // The nearest group's shape (models::anderson_2007_nearest_group) and the level interpolated between the
-  // groups' mid-ages (models::anderson_2007_level), inlined here without the table lookups.
-  const auto& ages = kAnderson2007GroupMidAgeYears;
-  std::size_t nearest = 0;
-  for (std::size_t g = 1; g < kAnderson2007AgeGroups; ++g)
-    if (std::abs(age_years - ages[g]) < std::abs(age_years - ages[nearest])) nearest = g;
-  double level = level_mean.front();
-  double level_spread = level_sd.front();
-  if (age_years >= ages.back()) {
-    level = level_mean.back();
-    level_spread = level_sd.back();
-  } else if (age_years > ages.front()) {
-    std::size_t lower = 0;
-    while (age_years > ages[lower + 1]) ++lower;
-    const double w = (age_years - ages[lower]) / (ages[lower + 1] - ages[lower]);
-    level = level_mean[lower] + w * (level_mean[lower + 1] - level_mean[lower]);
-    level_spread = level_sd[lower] + w * (level_sd[lower + 1] - level_sd[lower]);
-  }
-  const double body_nm = factor_m_s2[nearest] * stature_m * mass_kg;
-  out.active_mean_nm += level * body_nm;
-  out.active_sd_nm += level_spread * body_nm;
-  out.passive_nm = passive_nm[nearest];
+  const Level level = level_at(age_years);
+  const double body_nm = factor_m_s2[level.nearest_group] * stature_m * mass_kg;
+  out.active_mean_nm += level.mean * body_nm;
+  out.active_sd_nm += level.sd * body_nm;
+  out.passive_nm = passive_nm[level.nearest_group];
   return out;
 }
 

@@ -15,6 +15,7 @@
 // (models/single_subject_torque_angle.hpp): the population level and spread are Harbo's, only the angle
 // dependence is one subject's.
 #include <array>
+#include <cstddef>
 #include <string_view>
 
 #include "models/anderson_2007_strength.hpp"
@@ -57,6 +58,16 @@ struct PublishedStrengthLaw {
   std::array<double, kAnderson2007AgeGroups> passive_nm{};
   std::array<double, kAnderson2007AgeGroups> level_mean{};
   std::array<double, kAnderson2007AgeGroups> level_sd{};
+
+  // The product term's level for a person of `age_years` (has_level): the age group whose shape applies
+  // (models::anderson_2007_nearest_group) and c1's mean and SD interpolated between the groups' mid-ages
+  // (models::anderson_2007_level), without the table lookups. Allocation- and exception-free.
+  struct Level {
+    std::size_t nearest_group = 0;
+    double mean = 0.0;
+    double sd = 0.0;
+  };
+  [[nodiscard]] Level level_at(double age_years) const noexcept;
 
   // The person's strength, active and passive. Allocation- and exception-free.
   [[nodiscard]] PublishedStrengthParts parts(double age_years, double stature_m,

@@ -40,6 +40,42 @@ inline double larger(double current, double candidate) noexcept {
   return candidate > current ? candidate : current;  // NaN candidates (0·∞) leave current
 }
 
+// The growth a·exp(f·elapsed/(60 m)) of a run's inverse map to a probe `elapsed_s` into a step; a probe at
+// the step's start is not grown (f may be ∞ there: a step that cannot be held, phase_step_strength.hpp).
+inline double grown(double ainv, double f, double elapsed_s, double inv_m_s) noexcept {
+  return elapsed_s > 0.0 ? ainv * std::exp(f * elapsed_s * inv_m_s) : ainv;
+}
+
+// One strength per worker: f = |τ|·(1/S).
+struct SingleStrength {
+  double inv_strength_nm = 0.0;
+  [[nodiscard]] double relative_load(double torque_abs_nm, std::size_t /*step*/) const noexcept {
+    return torque_abs_nm * inv_strength_nm;
+  }
+};
+
+struct SingleStrengthLanes {
+  std::array<double, kWorkerBatch> inv_strength_nm{};
+  std::array<bool, kWorkerBatch> strong{};  // a lane without strength runs with f = 0, unused
+  [[nodiscard]] double relative_load(std::size_t l, double torque_abs_nm,
+                                     std::size_t /*step*/) const noexcept {
+    return torque_abs_nm * inv_strength_nm[l];
+  }
+  [[nodiscard]] bool has_strength(std::size_t l) const noexcept { return strong[l]; }
+  [[nodiscard]] SingleStrength lane(std::size_t l) const noexcept { return {inv_strength_nm[l]}; }
+};
+
+// anderson_2007: each lane's strength at every step (a non-positive one is f = ∞ at that step, not "no
+// strength": the worker may hold the steps before it).
+struct StepStrengthLanes {
+  std::array<WorkerStepStrength, kWorkerBatch> worker{};
+  [[nodiscard]] double relative_load(std::size_t l, double torque_abs_nm, std::size_t step) const noexcept {
+    return worker[l].relative_load(torque_abs_nm, step);
+  }
+  [[nodiscard]] bool has_strength(std::size_t /*l*/) const noexcept { return true; }
+  [[nodiscard]] const WorkerStepStrength& lane(std::size_t l) const noexcept { return worker[l]; }
+};
+
 }  // namespace
 
 PhaseFatigueEvaluator::PhaseFatigueEvaluator(const Study& study, const PhaseTaskModel& model,
@@ -85,8 +121,9 @@ PhaseFatigueEvaluator::PhaseFatigueEvaluator(const Study& study, const PhaseTask
   end_probe_ = probe_of(partial_s_);
 }
 
+template <class Strength>
 CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoefficients& body,
-                                             double inv_strength, double inv_m_s, double recovery_per_s,
+                                             const Strength& strength, double inv_m_s, double recovery_per_s,
                                              std::span<CycleProbe> probes) const noexcept {
   const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
   const std::vector<double>& dt = model_->step_duration_s();
@@ -120,9 +157,9 @@ CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoeffici
       double ainv = 1.0;
       double run_max = -std::numeric_limits<double>::infinity();
       for (; s < segment.end_step; ++s) {
-        const double f = std::abs(torque_nm(k[s], body)) * inv_strength;
+        const double f = strength.relative_load(std::abs(torque_nm(k[s], body)), s);
         for (; p < probe_count && probe_step_[p] == s; ++p) {
-          const double at = ainv * std::exp(f * (probe_offset_s_[p] - start[s]) * inv_m_s);
+          const double at = grown(ainv, f, probe_offset_s_[p] - start[s], inv_m_s);
           probes[p].map = {a0 / at, b0 / at};
           probes[p].critical = larger(critical, (larger(run_max, f * at) - b0) / a0);
         }
@@ -139,9 +176,11 @@ CycleProbe PhaseFatigueEvaluator::cycle_pass(std::size_t j, const TorqueCoeffici
   return {{a, b}, critical};
 }
 
+template <class Strength>
 double PhaseFatigueEvaluator::exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body,
-                                                  double inv_strength, double inv_m_s, double recovery_per_s,
-                                                  double c, double limit_s) const noexcept {
+                                                  const Strength& strength, double inv_m_s,
+                                                  double recovery_per_s, double c,
+                                                  double limit_s) const noexcept {
   const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
   const std::vector<double>& dt = model_->step_duration_s();
   const std::vector<double>& start = model_->step_start_s();
@@ -149,7 +188,7 @@ double PhaseFatigueEvaluator::exhaustion_in_cycle(std::size_t j, const TorqueCoe
     for (std::size_t s = segment.first_step; s < segment.end_step; ++s) {
       if (start[s] >= limit_s) return std::numeric_limits<double>::infinity();
       const double step_s = std::min(dt[s], limit_s - start[s]);
-      const double f = segment.rest ? 0.0 : std::abs(torque_nm(k[s], body)) * inv_strength;
+      const double f = segment.rest ? 0.0 : strength.relative_load(std::abs(torque_nm(k[s], body)), s);
       if (f == 0.0) {
         if (recovery_per_s > 0.0) c = 1.0 - (1.0 - c) * std::exp(-recovery_per_s * step_s);
         continue;
@@ -167,11 +206,19 @@ ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const WorkerDraws& w
                                              std::span<CycleProbe> probes,
                                              std::span<double> capacity_out) const noexcept {
   const ReportedJoint& joint = model_->strengths().joints()[j];
+  const TorqueCoefficients body = body_factors(worker.stature_m, worker.mass_kg);
+  const double resistance_min = worker.resistance_min[joint.group_slot];
+  if (const StepStrengthTable* table = model_->step_strength(j))
+    return evaluate(
+        j, body,
+        table->worker(joint.published_law[static_cast<std::size_t>(models::sex_index(worker.sex))],
+                      worker.sex, worker.age_years, worker.stature_m, worker.mass_kg,
+                      worker.strength_z[joint.action_slot]),
+        resistance_min, probes, capacity_out);
   const double strength_nm = models::strength_at_percentile(
       joint.worker_strength(worker.sex, worker.age_years, worker.stature_m, worker.mass_kg),
       worker.strength_z[joint.action_slot]);
-  return evaluate(j, body_factors(worker.stature_m, worker.mass_kg), strength_nm,
-                  worker.resistance_min[joint.group_slot], probes, capacity_out);
+  return evaluate(j, body, strength_nm, resistance_min, probes, capacity_out);
 }
 
 ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoefficients& body,
@@ -180,11 +227,41 @@ ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoeffici
                                              std::span<double> capacity_out) const noexcept {
   // No strength (the normal law's far lower tail): the first load cannot be held (f = ∞, MET 0).
   if (!(strength_nm > 0.0)) return no_strength(capacity_out);
-  const double inv_strength = 1.0 / strength_nm;
+  return evaluate_with(j, body, SingleStrength{1.0 / strength_nm}, resistance_min, probes, capacity_out);
+}
+
+ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const TorqueCoefficients& body,
+                                             const WorkerStepStrength& strength, double resistance_min,
+                                             std::span<CycleProbe> probes,
+                                             std::span<double> capacity_out) const noexcept {
+  return evaluate_with(j, body, strength, resistance_min, probes, capacity_out);
+}
+
+template <class Strength>
+ShiftOutcome PhaseFatigueEvaluator::evaluate_with(std::size_t j, const TorqueCoefficients& body,
+                                                  const Strength& strength, double resistance_min,
+                                                  std::span<CycleProbe> probes,
+                                                  std::span<double> capacity_out) const noexcept {
   const double inv_m_s = 1.0 / (kSecondsPerMinute * resistance_min);
   const double recovery_per_s = model_->recovers(j) ? recovery_rate_per_min_ / kSecondsPerMinute : 0.0;
-  const CycleProbe cycle = cycle_pass(j, body, inv_strength, inv_m_s, recovery_per_s, probes);
-  return finish(j, body, inv_strength, inv_m_s, recovery_per_s, cycle, probes, capacity_out);
+  const CycleProbe cycle = cycle_pass(j, body, strength, inv_m_s, recovery_per_s, probes);
+  return finish(j, body, strength, inv_m_s, recovery_per_s, cycle, probes, capacity_out);
+}
+
+double PhaseFatigueEvaluator::relative_load(std::size_t j, std::size_t step,
+                                            const WorkerDraws& worker) const noexcept {
+  const ReportedJoint& joint = model_->strengths().joints()[j];
+  const double torque_abs_nm =
+      std::abs(torque_nm(model_->coefficients(j)[step], body_factors(worker.stature_m, worker.mass_kg)));
+  if (const StepStrengthTable* table = model_->step_strength(j))
+    return table
+        ->worker(joint.published_law[static_cast<std::size_t>(models::sex_index(worker.sex))], worker.sex,
+                 worker.age_years, worker.stature_m, worker.mass_kg, worker.strength_z[joint.action_slot])
+        .relative_load(torque_abs_nm, step);
+  const double strength_nm = models::strength_at_percentile(
+      joint.worker_strength(worker.sex, worker.age_years, worker.stature_m, worker.mass_kg),
+      worker.strength_z[joint.action_slot]);
+  return strength_nm > 0.0 ? torque_abs_nm / strength_nm : std::numeric_limits<double>::infinity();
 }
 
 ShiftOutcome PhaseFatigueEvaluator::no_strength(std::span<double> capacity_out) const noexcept {
@@ -196,9 +273,10 @@ ShiftOutcome PhaseFatigueEvaluator::no_strength(std::span<double> capacity_out) 
   return out;
 }
 
-ShiftOutcome PhaseFatigueEvaluator::finish(std::size_t j, const TorqueCoefficients& body, double inv_strength,
-                                           double inv_m_s, double recovery_per_s, const CycleProbe& cycle,
-                                           std::span<const CycleProbe> probes,
+template <class Strength>
+ShiftOutcome PhaseFatigueEvaluator::finish(std::size_t j, const TorqueCoefficients& body,
+                                           const Strength& strength, double inv_m_s, double recovery_per_s,
+                                           const CycleProbe& cycle, std::span<const CycleProbe> probes,
                                            std::span<double> capacity_out) const noexcept {
   ShiftOutcome out;
   const std::size_t times = time_cycle_.size();
@@ -211,7 +289,7 @@ ShiftOutcome PhaseFatigueEvaluator::finish(std::size_t j, const TorqueCoefficien
   // The exact pass in that cycle; rounding can put the crossing one cycle later.
   for (std::uint64_t tries = 0; n < cycles && tries < 2; ++n, ++tries) {
     const double limit_s = n == full_cycles_ ? partial_s_ : cycle_s_;
-    const double within = exhaustion_in_cycle(j, body, inv_strength, inv_m_s, recovery_per_s,
+    const double within = exhaustion_in_cycle(j, body, strength, inv_m_s, recovery_per_s,
                                               models::cycle_start_capacity(cycle.map, n), limit_s);
     if (std::isfinite(within)) {
       out.endurance_s = static_cast<double>(n) * cycle_s_ + within;
@@ -234,22 +312,41 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
                                            std::span<CycleProbe> probes, std::span<double> capacity_out,
                                            std::span<ShiftOutcome> out,
                                            std::span<std::uint64_t> capable_per_step) const noexcept {
+  const ReportedJoint& joint = model_->strengths().joints()[j];
+  const DoubleLanes& z = batch.strength_z[joint.action_slot];
+  if (const StepStrengthTable* table = model_->step_strength(j)) {
+    StepStrengthLanes strength;
+    for (std::size_t l = 0; l < kWorkerBatch; ++l)
+      strength.worker[l] =
+          table->worker(joint.published_law[static_cast<std::size_t>(models::sex_index(batch.sex[l]))],
+                        batch.sex[l], batch.age_years[l], batch.stature_m[l], batch.mass_kg[l], z[l]);
+    evaluate_lanes(j, batch, lanes, strength, probes, capacity_out, out, capable_per_step);
+    return;
+  }
+  SingleStrengthLanes strength;
+  for (std::size_t l = 0; l < kWorkerBatch; ++l) {
+    const double strength_nm = models::strength_at_percentile(
+        joint.worker_strength(batch.sex[l], batch.age_years[l], batch.stature_m[l], batch.mass_kg[l]), z[l]);
+    strength.strong[l] = strength_nm > 0.0;
+    strength.inv_strength_nm[l] = strength.strong[l] ? 1.0 / strength_nm : 0.0;
+  }
+  evaluate_lanes(j, batch, lanes, strength, probes, capacity_out, out, capable_per_step);
+}
+
+template <class Lanes>
+void PhaseFatigueEvaluator::evaluate_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                           const Lanes& strength, std::span<CycleProbe> probes,
+                                           std::span<double> capacity_out, std::span<ShiftOutcome> out,
+                                           std::span<std::uint64_t> capable_per_step) const noexcept {
   constexpr std::size_t L = kWorkerBatch;
   const ReportedJoint& joint = model_->strengths().joints()[j];
   const std::size_t probe_count = probe_offset_s_.size();
   const std::size_t time_count = time_cycle_.size();
   const double recovery_per_s = model_->recovers(j) ? recovery_rate_per_min_ / kSecondsPerMinute : 0.0;
-  // Per lane: strength, resistance and body factors (a lane without strength runs with f = 0, unused).
-  std::array<double, L> inv_strength{};
+  // Per lane: resistance and body factors.
   std::array<double, L> inv_m_s{};
   std::array<std::array<double, L>, 6> body{};
-  std::array<bool, L> strong{};
   for (std::size_t l = 0; l < L; ++l) {
-    const double strength_nm = models::strength_at_percentile(
-        joint.worker_strength(batch.sex[l], batch.age_years[l], batch.stature_m[l], batch.mass_kg[l]),
-        batch.strength_z[joint.action_slot][l]);
-    strong[l] = strength_nm > 0.0;
-    inv_strength[l] = strong[l] ? 1.0 / strength_nm : 0.0;
     inv_m_s[l] = 1.0 / (kSecondsPerMinute * batch.resistance_min[joint.group_slot][l]);
     const TorqueCoefficients factors = body_factors(batch.stature_m[l], batch.mass_kg[l]);
     for (std::size_t i = 0; i < 6; ++i) body[i][l] = factors[i];
@@ -294,8 +391,8 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
     while (s < segment.end_step) {
       for (; p < probe_count && probe_step_[p] == s; ++p)
         for (std::size_t l = 0; l < L; ++l) {
-          const double f = std::abs(torque_nm(k[s], lane_body(l))) * inv_strength[l];
-          const double at = ainv[l] * std::exp(f * (probe_offset_s_[p] - start[s]) * inv_m_s[l]);
+          const double f = strength.relative_load(l, std::abs(torque_nm(k[s], lane_body(l))), s);
+          const double at = grown(ainv[l], f, probe_offset_s_[p] - start[s], inv_m_s[l]);
           probes[l * probe_count + p] = {{a0[l] / at, b0[l] / at},
                                          larger(critical[l], (larger(run_max[l], f * at) - b0[l]) / a0[l])};
         }
@@ -307,7 +404,7 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
         for (std::size_t l = 0; l < L; ++l) {
           const double tau = c[0] * body[0][l] + c[1] * body[1][l] + c[2] * body[2][l] + c[3] * body[3][l] +
                              c[4] * body[4][l] + c[5] * body[5][l];
-          const double f = std::abs(tau) * inv_strength[l];
+          const double f = strength.relative_load(l, std::abs(tau), step);
           const double x = f * dt_s * inv_m_s[l];
           largest_exponent[l] = x > largest_exponent[l] ? x : largest_exponent[l];
           ainv[l] *= exp_polynomial(x);
@@ -319,7 +416,8 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
           for (std::size_t l = 0; l < lanes; ++l) {
             const double tau = c[0] * body[0][l] + c[1] * body[1][l] + c[2] * body[2][l] + c[3] * body[3][l] +
                                c[4] * body[4][l] + c[5] * body[5][l];
-            capable += strong[l] && std::abs(tau) * inv_strength[l] < 1.0 ? 1U : 0U;
+            capable +=
+                strength.has_strength(l) && strength.relative_load(l, std::abs(tau), step) < 1.0 ? 1U : 0U;
           }
           capable_per_step[step] += capable;
         }
@@ -337,15 +435,16 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
   for (std::size_t l = 0; l < lanes; ++l) {
     const std::span<CycleProbe> lane_probes = probes.subspan(l * probe_count, probe_count);
     const std::span<double> lane_capacity = capacity_out.subspan(l * time_count, time_count);
-    if (!strong[l]) {
+    if (!strength.has_strength(l)) {
       out[l] = no_strength(lane_capacity);
       continue;
     }
     CycleProbe cycle{{a[l], b[l]}, critical[l]};
-    // A step whose exponent the polynomial does not cover (a long frame, a tiny m): the lane again, exactly.
+    // A step whose exponent the polynomial does not cover (a long frame, a tiny m, a step that cannot be
+    // held): the lane again, exactly.
     if (!(largest_exponent[l] <= kSmallExponent))
-      cycle = cycle_pass(j, lane_body(l), inv_strength[l], inv_m_s[l], recovery_per_s, lane_probes);
-    out[l] = finish(j, lane_body(l), inv_strength[l], inv_m_s[l], recovery_per_s, cycle, lane_probes,
+      cycle = cycle_pass(j, lane_body(l), strength.lane(l), inv_m_s[l], recovery_per_s, lane_probes);
+    out[l] = finish(j, lane_body(l), strength.lane(l), inv_m_s[l], recovery_per_s, cycle, lane_probes,
                     lane_capacity);
   }
 }

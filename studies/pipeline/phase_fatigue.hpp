@@ -15,6 +15,11 @@
 // c_crit of the run is (max_k f_k·exp(ΔI_k/(60 m)) − b_run)/a_run, and exp(f·Δt/(60 m)) of a motion frame
 // (an argument below 2⁻⁶) is a degree-7 Taylor polynomial, exact to rounding: no transcendental per frame.
 //
+// The relative load of step k is f_k = |τ_k|/S: one strength per worker (calibrated, harbo_2012, and
+// harbo_2012_angle folded into the terms), or for anderson_2007 the worker's strength S_k at that step's
+// angle and rate (studies/pipeline/phase_step_strength.hpp); the kernels are one template over the two, so
+// the single-strength route keeps its arithmetic.
+//
 // Exhausted means the first time the capacity HS(t)/HS_max falls to the relative load being held; a worker's
 // capacity after that is not reported (the model stops being valid there): capacity_out holds
 // kExhaustedCapacity for every reporting time past the endurance.
@@ -25,6 +30,7 @@
 
 #include "models/cyclic_capacity.hpp"
 #include "studies/input/study.hpp"
+#include "studies/pipeline/phase_step_strength.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
 
@@ -66,6 +72,17 @@ class PhaseFatigueEvaluator {
                         double resistance_min, std::span<CycleProbe> probes,
                         std::span<double> capacity_out) const noexcept;
 
+  // The same for a worker whose strength changes with the step (an anderson_2007 joint,
+  // PhaseTaskModel::step_strength): the route the tests hold against the expanded history.
+  ShiftOutcome evaluate(std::size_t j, const TorqueCoefficients& body, const WorkerStepStrength& strength,
+                        double resistance_min, std::span<CycleProbe> probes,
+                        std::span<double> capacity_out) const noexcept;
+
+  // The relative load f = |τ|/S of `worker` at joint j in loaded step `step`, as the kernels compute it (∞
+  // when the strength is not positive).
+  [[nodiscard]] double relative_load(std::size_t j, std::size_t step,
+                                     const WorkerDraws& worker) const noexcept;
+
   // The eight workers of `batch` at once (the first `lanes` of them reported), bitwise as evaluate() gives
   // each: every step's coefficients are read once per batch rather than once per worker, and the lanes'
   // computations interleave. probes: kWorkerBatch × probe_count(), capacity_out kWorkerBatch × time_count()
@@ -78,20 +95,34 @@ class PhaseFatigueEvaluator {
                       std::span<std::uint64_t> capable_per_step = {}) const noexcept;
 
  private:
+  // `Strength` gives f = strength.relative_load(|τ|, step) for one worker (phase_fatigue.cpp: one strength,
+  // or WorkerStepStrength); `Lanes` the same for the eight lanes of a batch.
+  template <class Strength>
+  [[nodiscard]] ShiftOutcome evaluate_with(std::size_t j, const TorqueCoefficients& body,
+                                           const Strength& strength, double resistance_min,
+                                           std::span<CycleProbe> probes,
+                                           std::span<double> capacity_out) const noexcept;
   // One pass over the cycle: its map and critical capacity, and the probes.
-  [[nodiscard]] CycleProbe cycle_pass(std::size_t j, const TorqueCoefficients& body, double inv_strength,
+  template <class Strength>
+  [[nodiscard]] CycleProbe cycle_pass(std::size_t j, const TorqueCoefficients& body, const Strength& strength,
                                       double inv_m_s, double recovery_per_s,
                                       std::span<CycleProbe> probes) const noexcept;
   // From the cycle pass to the outcome: the exhausted cycle, the exact time within it, the capacities.
-  [[nodiscard]] ShiftOutcome finish(std::size_t j, const TorqueCoefficients& body, double inv_strength,
+  template <class Strength>
+  [[nodiscard]] ShiftOutcome finish(std::size_t j, const TorqueCoefficients& body, const Strength& strength,
                                     double inv_m_s, double recovery_per_s, const CycleProbe& cycle,
                                     std::span<const CycleProbe> probes,
                                     std::span<double> capacity_out) const noexcept;
   [[nodiscard]] ShiftOutcome no_strength(std::span<double> capacity_out) const noexcept;
   // The exact time of exhaustion within a cycle that starts at capacity c and lasts `limit_s`, or ∞.
-  [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body, double inv_strength,
-                                           double inv_m_s, double recovery_per_s, double c,
-                                           double limit_s) const noexcept;
+  template <class Strength>
+  [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body,
+                                           const Strength& strength, double inv_m_s, double recovery_per_s,
+                                           double c, double limit_s) const noexcept;
+  template <class Lanes>
+  void evaluate_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes, const Lanes& strength,
+                      std::span<CycleProbe> probes, std::span<double> capacity_out,
+                      std::span<ShiftOutcome> out, std::span<std::uint64_t> capable_per_step) const noexcept;
 
   const PhaseTaskModel* model_;
   double duration_s_ = 0.0;

@@ -26,11 +26,6 @@ void check_supported(const Study& study) {
       throw InputError(spec.source_location + ": joint '" + spec.label + "': fatigue_model '" +
                        spec.fatigue_model +
                        "' is not supported for a task of phases yet; use ma or ma_recovery");
-    if (spec.strength.model == "anderson_2007")
-      throw InputError(spec.source_location + ": joint '" + spec.label +
-                       "': strength anderson_2007 depends on the joint's angle and rate, which a task of "
-                       "phases changes frame by frame; not supported for phases yet (use calibrated, "
-                       "harbo_2012 or harbo_2012_angle)");
   }
 }
 
@@ -60,6 +55,10 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
   for (const OutcomeJointSpec& spec : study.joints) {
     joints.push_back(models::joint_index(spec.joint_name));
     recovers_.push_back(spec.fatigue_model == models::MaRecoveryModel::kName);
+    step_strength_.push_back(spec.strength.model == "anderson_2007"
+                                 ? std::optional<StepStrengthTable>(
+                                       std::in_place, models::parse_joint_action(spec.strength.action))
+                                 : std::nullopt);
     shapes.push_back(spec.strength.model == "harbo_2012_angle"
                          ? models::single_subject_shape_for(models::parse_joint_action(spec.strength.action))
                          : std::nullopt);
@@ -87,6 +86,8 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     if (phase.kind == TaskPhase::Kind::rest) {
       add_step(phase.duration_s);
       for (auto& per_joint : coefficients_) per_joint.push_back({});
+      for (auto& table : step_strength_)
+        if (table) table->add_rest();
     } else if (phase.kind == TaskPhase::Kind::hold) {
       const models::StaticTorqueBasis basis(phase.state.q(), phase.state.loads, study.task.support);
       const models::JointVector a = models::anatomical_torque(basis.gravity_per_m_kg());
@@ -94,9 +95,12 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
       const models::JointVector c = models::anatomical_torque(basis.moment());
       const models::JointVector zero = models::JointVector::Zero();
       add_step(phase.duration_s);
-      for (std::size_t j = 0; j < joints.size(); ++j)
+      for (std::size_t j = 0; j < joints.size(); ++j) {
         coefficients_[j].push_back(scaled(coefficients_of(a, b, c, zero, zero, zero, joints[j]),
                                           strength_scale(j, phase.state.angle_rad)));
+        // A held posture does not move (a hold's state has no velocity, studies/SCHEMA.md): ω = 0.
+        if (step_strength_[j]) step_strength_[j]->add_step(phase.state.angle_rad(joints[j]), 0.0);
+      }
     } else {
       const MotionPhase& motion = *phase.motion;
       const std::vector<models::DynamicTorqueBasis> basis =
@@ -110,9 +114,14 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
         const models::JointVector d2 = models::anatomical_torque(frame.inertial_m2_per_h());
         const models::JointVector d3 = models::anatomical_torque(frame.inertial_m3_per_h4());
         add_step(motion.clip.time_s[i + 1] - motion.clip.time_s[i]);
-        for (std::size_t j = 0; j < joints.size(); ++j)
+        for (std::size_t j = 0; j < joints.size(); ++j) {
           coefficients_[j].push_back(scaled(coefficients_of(a, b, c, d1, d2, d3, joints[j]),
                                             strength_scale(j, motion.clip.angle_rad[i])));
+          // Frame i's angle and rate, as its torques over [tᵢ, tᵢ₊₁).
+          if (step_strength_[j])
+            step_strength_[j]->add_step(motion.clip.angle_rad[i](joints[j]),
+                                        motion.rates.rate_rad_s[i](joints[j]));
+        }
       }
     }
     segment.end_step = duration_s_.size();

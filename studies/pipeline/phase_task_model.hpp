@@ -7,7 +7,9 @@
 // (M³/H⁴)·k₅. A worker's relative load in step s is then f = |τ_s(H, M)| / S with S the worker's strength
 // (StaticTaskModel's laws: calibrated or posture-independent; harbo_2012_angle's shape at each step's angle
 // is folded into that step's terms, phase_task_model.cpp), so the per-worker loop is a few multiply-adds per
-// step and joint (studies/pipeline/phase_fatigue.hpp).
+// step and joint (studies/pipeline/phase_fatigue.hpp). anderson_2007 cannot be folded (its passive part, and
+// a shape that depends on the worker's sex and age group): its strength Sₖ is evaluated at every step from a
+// table of what does not depend on the worker (studies/pipeline/phase_step_strength.hpp).
 //
 // Calibrated strengths: the mean strength is such that the reference body's largest relative load over the
 // cycle equals relative_load_at_mean [choice: the peak of the cycle stands for the paper's held posture; for
@@ -15,9 +17,11 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "studies/input/study.hpp"
+#include "studies/pipeline/phase_step_strength.hpp"
 #include "studies/pipeline/static_task_model.hpp"
 
 namespace ergopop::studies {
@@ -44,8 +48,8 @@ struct CycleSegment {
 
 class PhaseTaskModel {
  public:
-  // Throws InputError (naming the study's place) for what a task of phases does not support: a published
-  // strength that depends on the posture (anderson_2007), a three-compartment fatigue model.
+  // Throws InputError (naming the study's place) for what a task of phases does not support: a fatigue
+  // model other than ma and ma_recovery.
   explicit PhaseTaskModel(const Study& study);
 
   [[nodiscard]] const StaticTaskModel& strengths() const { return *strengths_; }
@@ -63,6 +67,12 @@ class PhaseTaskModel {
   [[nodiscard]] const std::vector<TorqueCoefficients>& coefficients(std::size_t j) const {
     return coefficients_[j];
   }
+  // Joint j's anderson_2007 strength factors per step (phase_step_strength.hpp), or nullptr when joint j's
+  // strength does not change with the step (calibrated, harbo_2012; harbo_2012_angle is folded into the
+  // terms).
+  [[nodiscard]] const StepStrengthTable* step_strength(std::size_t j) const {
+    return step_strength_[j] ? &*step_strength_[j] : nullptr;
+  }
   // Joint j's fatigue model has recovery in rest ("ma_recovery"); else "ma": rests keep the capacity.
   [[nodiscard]] bool recovers(std::size_t j) const { return recovers_[j]; }
   [[nodiscard]] double cycle_s() const { return cycle_s_; }
@@ -74,6 +84,7 @@ class PhaseTaskModel {
   std::vector<double> start_s_;
   std::vector<CycleSegment> segments_;
   std::vector<std::vector<TorqueCoefficients>> coefficients_;
+  std::vector<std::optional<StepStrengthTable>> step_strength_;
   std::vector<bool> recovers_;
   std::vector<double> reference_peak_nm_;
   double cycle_s_ = 0.0;
