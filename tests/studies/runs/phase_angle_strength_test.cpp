@@ -11,6 +11,7 @@
 #include "engine/run_options.hpp"
 #include "studies/input/study_parser.hpp"
 #include "studies/runs/run_study.hpp"
+#include "tests/studies/runs/held_as_phase.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -36,18 +37,15 @@ seed: 5
 )";
 }
 
-Study held(const std::string& model) {
-  return parse_study("name: held\ntask:\n  duration_s: 600\n  reporting_interval_s: 300\n  state:" + kState +
-                         rest_of_study(model),
-                     "held.yaml");
+std::string held_text(const std::string& model) {
+  return "name: held\ntask:\n  duration_s: 600\n  reporting_interval_s: 300\n  state:" + kState +
+         rest_of_study(model);
 }
 
+Study held(const std::string& model) { return parse_study(held_text(model), "held.yaml"); }
+
 Study as_phase(const std::string& model) {
-  return parse_study(
-      "name: phase\ntask:\n  reporting_interval_s: 300\n  phases:\n    - hold:\n        "
-      "duration_s: 600\n        state:" +
-          kState + rest_of_study(model),
-      "phase.yaml");
+  return parse_study(testing::held_as_phase(held_text(model)), "phase.yaml");
 }
 
 engine::RunOptions quiet() {
