@@ -39,7 +39,8 @@ ergopop_add_layer(reports reports ergopop::studies_runs ergopop::motion ergopop:
 include(cmake/embed_studies.cmake)
 ergopop_embed_studies(ergopop_studies_input drilling drilling_mixed_workforce drilling_work_rest
                       validation_40_workers validation_40_workers_above_average pedal_hold
-                      box_hold_standing drilling_published assembly_line drilling_shift)
+                      box_hold_standing drilling_published assembly_line drilling_shift
+                      box_lift_standing)
 
 add_subdirectory(app)
 include(cmake/man_page.cmake)

@@ -10,7 +10,12 @@
 //   drilling move (studies/clips/drilling_move.csv, studies/drilling_shift.yaml): the 5 s between two holes
 //     of the paper's drilling job, the drill (5 kg, half in each hand) held in the drilling posture
 //     (shoulder flexion 30°, elbow flexion 90°) while the trunk turns 12° along the junction and back: the
-//     arms keep their posture, so the shoulder and elbow torques are the hold's plus the small inertial part.
+//     arms keep their posture, so the shoulder and elbow torques are the hold's plus the small inertial part;
+//   box lift (studies/clips/box_lift.csv, studies/box_lift_standing.yaml): the 5.5 s of a squat lift, a
+//     standing worker who squats to a 10 kg box on the floor, grasps it with both hands, rises with it to
+//     studies/box_hold_standing.yaml's posture (the box held in front at waist height), sets it on a bench
+//     there, lets go and stands up; the box's weight is carried half by each hand from the grasp to the
+//     release.
 //
 // A movement passes through key poses, each joint moving between consecutive keys along a minimum-jerk
 // profile s(u) = 10u³ − 15u⁴ + 6u⁵ (Flash & Hogan 1985, J Neurosci 5:1688), so that velocities and
@@ -89,6 +94,36 @@ inline const std::vector<KeyPose>& drilling_move_keys() {
       key_pose(5.0, 0, 30, 0, 0, 90, 0, 0, 0, 0, 0, 0),   // at the next hole
   };
   return keys;
+}
+
+inline constexpr double kBoxLiftMotion_s = 5.5;
+inline constexpr double kBoxMass_kg = 10.0;
+// The box is in the hands from the grasp to the release (s into the lift).
+inline constexpr double kBoxGrasp_s = 2.0;
+inline constexpr double kBoxRelease_s = 4.0;
+
+// The squat keeps the heels down (ankle dorsiflexion at its range's 20°) and the trunk leaning 30° forward
+// (hip − (knee − ankle) = 10° plus 20° of lumbar flexion); standing keeps the knees slightly bent, so that
+// the knee extensors, whose strength is reported, carry the body throughout.
+inline const std::vector<KeyPose>& box_lift_keys() {
+  const auto pose = [](double t, double shoulder, double elbow, double lumbar, double thoracic, double knee,
+                       double hip, double ankle, double neck) {
+    return key_pose(t, 0, shoulder, 0, 0, elbow, lumbar, thoracic, knee, hip, ankle, neck);
+  };
+  static const std::vector<KeyPose> keys{
+      pose(0.0, 5, 20, 0, 0, 10, 5, 5, 0),         // standing, arms at the sides
+      pose(1.5, 60, 10, 45, 20, 100, 80, 20, 20),  // squatted to the box on the floor
+      pose(2.0, 60, 10, 45, 20, 100, 80, 20, 20),  // grasp (the box's weight from here)
+      pose(3.5, 20, 70, 0, 0, 40, 20, 20, 0),      // risen to waist height: box_hold_standing's posture
+      pose(4.0, 20, 70, 0, 0, 40, 20, 20, 0),      // set on the bench; released
+      pose(5.5, 5, 20, 0, 0, 10, 5, 5, 0),         // back to standing
+  };
+  return keys;
+}
+
+// True while the box is in the hands.
+inline bool box_lift_box_held(double time_s) {
+  return time_s >= kBoxGrasp_s - 1e-9 && time_s <= kBoxRelease_s + 1e-9;
 }
 
 // The joint angles (rad, anatomical, Table 1 order) of a key-pose movement at `time_s`.
