@@ -401,10 +401,12 @@ void PhaseFatigueEvaluator::evaluate_lanes(std::size_t j, const WorkerBatch& bat
       for (std::size_t step = s; step < next; ++step) {
         const TorqueCoefficients& c = k[step];
         const double dt_s = dt[step];
+        std::array<double, L> load;  // kept for the count of the capable
         for (std::size_t l = 0; l < L; ++l) {
           const double tau = c[0] * body[0][l] + c[1] * body[1][l] + c[2] * body[2][l] + c[3] * body[3][l] +
                              c[4] * body[4][l] + c[5] * body[5][l];
           const double f = strength.relative_load(l, std::abs(tau), step);
+          load[l] = f;
           const double x = f * dt_s * inv_m_s[l];
           largest_exponent[l] = x > largest_exponent[l] ? x : largest_exponent[l];
           ainv[l] *= exp_polynomial(x);
@@ -413,12 +415,8 @@ void PhaseFatigueEvaluator::evaluate_lanes(std::size_t j, const WorkerBatch& bat
         }
         if (!capable_per_step.empty()) {
           std::uint64_t capable = 0;
-          for (std::size_t l = 0; l < lanes; ++l) {
-            const double tau = c[0] * body[0][l] + c[1] * body[1][l] + c[2] * body[2][l] + c[3] * body[3][l] +
-                               c[4] * body[4][l] + c[5] * body[5][l];
-            capable +=
-                strength.has_strength(l) && strength.relative_load(l, std::abs(tau), step) < 1.0 ? 1U : 0U;
-          }
+          for (std::size_t l = 0; l < lanes; ++l)
+            capable += strength.has_strength(l) && load[l] < 1.0 ? 1U : 0U;
           capable_per_step[step] += capable;
         }
       }
