@@ -41,6 +41,12 @@ PhaseCompartmentFatigueEvaluator::PhaseCompartmentFatigueEvaluator(const Study& 
   for (std::size_t j = 0; j < model.joint_count(); ++j) {
     const OutcomeJointSpec& spec = study.joints[j];
     if (!is_three_compartment(spec.fatigue_model)) continue;
+    // This kernel takes one strength per worker; anderson_2007's changes with every step.
+    if (model.step_strength(j))
+      throw InputError(
+          spec.source_location + ": joint '" + spec.label + "': fatigue_model '" + spec.fatigue_model +
+          "' with strength anderson_2007 is not supported for a task of phases yet (its strength "
+          "changes with every frame); use ma or ma_recovery for this joint");
     const ReportedJoint& reported = model.strengths().joints()[j];
     models::ThreeCompartmentParameters parameters;
     try {

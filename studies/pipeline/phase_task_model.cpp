@@ -11,22 +11,10 @@
 #include "models/single_subject_torque_angle.hpp"
 #include "models/static_torque_basis.hpp"
 #include "motion/motion_torques.hpp"
-#include "studies/input/input_error.hpp"
 
 namespace ergopop::studies {
 
 namespace {
-
-// What a task of phases cannot run yet, refused at the joint's entry rather than approximated.
-void check_supported(const Study& study) {
-  for (const OutcomeJointSpec& spec : study.joints) {
-    if (spec.strength.model == "anderson_2007")
-      throw InputError(spec.source_location + ": joint '" + spec.label +
-                       "': strength anderson_2007 depends on the joint's angle and rate, which a task of "
-                       "phases changes frame by frame; not supported for phases yet (use calibrated, "
-                       "harbo_2012 or harbo_2012_angle)");
-  }
-}
 
 // The anatomical coefficients of joint `joint` from a dynamic basis (sense of q converted per joint).
 TorqueCoefficients coefficients_of(const models::JointVector& a, const models::JointVector& b,
@@ -44,7 +32,6 @@ double torque_of(const TorqueCoefficients& k, const TorqueCoefficients& body) {
 }  // namespace
 
 PhaseTaskModel::PhaseTaskModel(const Study& study) {
-  check_supported(study);
   std::vector<int> joints;
   // harbo_2012_angle: the worker's strength S(θ) = S_Harbo·s(θ) follows the joint's angle step by step. The
   // strength model gives S at the task state's angle θ₀ (StaticTaskModel; 0 for phases), so each step's
@@ -56,6 +43,10 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     recovers_.push_back(spec.fatigue_model == models::MaRecoveryModel::kName);
     recovery_rate_per_min_.push_back(
         recovers_.back() ? spec.recovery_rate_per_min.value_or(models::kMaRecoveryRatePerMin) : 0.0);
+    step_strength_.push_back(spec.strength.model == "anderson_2007"
+                                 ? std::optional<StepStrengthTable>(
+                                       std::in_place, models::parse_joint_action(spec.strength.action))
+                                 : std::nullopt);
     shapes.push_back(spec.strength.model == "harbo_2012_angle"
                          ? models::single_subject_shape_for(models::parse_joint_action(spec.strength.action))
                          : std::nullopt);
@@ -83,6 +74,8 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     if (phase.kind == TaskPhase::Kind::rest) {
       add_step(phase.duration_s);
       for (auto& per_joint : coefficients_) per_joint.push_back({});
+      for (auto& table : step_strength_)
+        if (table) table->add_rest();
     } else if (phase.kind == TaskPhase::Kind::hold) {
       const models::StaticTorqueBasis basis(phase.state.q(), phase.state.loads, study.task.support);
       const models::JointVector a = models::anatomical_torque(basis.gravity_per_m_kg());
@@ -90,9 +83,12 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
       const models::JointVector c = models::anatomical_torque(basis.moment());
       const models::JointVector zero = models::JointVector::Zero();
       add_step(phase.duration_s);
-      for (std::size_t j = 0; j < joints.size(); ++j)
+      for (std::size_t j = 0; j < joints.size(); ++j) {
         coefficients_[j].push_back(scaled(coefficients_of(a, b, c, zero, zero, zero, joints[j]),
                                           strength_scale(j, phase.state.angle_rad)));
+        // A held posture does not move (a hold's state has no velocity, studies/SCHEMA.md): ω = 0.
+        if (step_strength_[j]) step_strength_[j]->add_step(phase.state.angle_rad(joints[j]), 0.0);
+      }
     } else {
       const MotionPhase& motion = *phase.motion;
       const std::vector<models::DynamicTorqueBasis> basis =
@@ -106,9 +102,14 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
         const models::JointVector d2 = models::anatomical_torque(frame.inertial_m2_per_h());
         const models::JointVector d3 = models::anatomical_torque(frame.inertial_m3_per_h4());
         add_step(motion.clip.time_s[i + 1] - motion.clip.time_s[i]);
-        for (std::size_t j = 0; j < joints.size(); ++j)
+        for (std::size_t j = 0; j < joints.size(); ++j) {
           coefficients_[j].push_back(scaled(coefficients_of(a, b, c, d1, d2, d3, joints[j]),
                                             strength_scale(j, motion.clip.angle_rad[i])));
+          // Frame i's angle and rate, as its torques over [tᵢ, tᵢ₊₁).
+          if (step_strength_[j])
+            step_strength_[j]->add_step(motion.clip.angle_rad[i](joints[j]),
+                                        motion.rates.rate_rad_s[i](joints[j]));
+        }
       }
     }
     segment.end_step = duration_s_.size();
