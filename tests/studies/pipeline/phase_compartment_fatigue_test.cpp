@@ -14,8 +14,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -29,63 +27,20 @@
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
+#include "tests/studies/pipeline/phase_study_text.hpp"
 #include "tests/support/counting_operator_new.hpp"
 
 namespace ergopop::studies {
 namespace {
 
-const char* kJoints = R"(population:
-  female_fraction: 0
-  reference_body: {stature_m: 1.759, mass_kg: 78.9}
-  male: {stature_m: 1.759, mass_kg: 78.9}
-joints:
-  - label: shoulder
-    joint: right_shoulder_flexion
-    muscle_group: shoulder
-    strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3, cv: 0.2}
-    fatigue_model: FATIGUE
-workers: 10
-seed: 1
-)";
-
 const TorqueCoefficients kReferenceBody = body_factors(1.759, 78.9);
 
-std::string hold(double duration_s, double force_n, double shoulder_deg) {
-  std::ostringstream s;
-  s << "    - hold:\n        duration_s: " << duration_s << "\n        state:\n          posture_deg: "
-    << "{right_shoulder_flexion: " << shoulder_deg << ", right_elbow_flexion: 20}\n"
-    << "          loads:\n            - point: right_hand\n              force_n: [0, 0, " << -force_n
-    << "]\n";
-  return s.str();
-}
-
-std::string rest(double duration_s) {
-  std::ostringstream s;
-  s << "    - rest: {duration_s: " << duration_s << "}\n";
-  return s.str();
-}
-
-// A short motion clip: the shoulder swings from 20° to 100° and back over 2 s at 50 Hz, 3 kg in the hand.
-std::string motion_file() {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "ergopop_phase_compartment_clip.csv";
-  std::ofstream out(path);
-  out << "time_s,right_shoulder_flexion,right_elbow_flexion,right_hand_force_z_n\n";
-  for (int i = 0; i <= 100; ++i) {
-    const double t = 0.02 * i;
-    out << t << "," << 60.0 - 40.0 * std::cos(M_PI * t) << ",30," << -29.43 << "\n";
-  }
-  return path.string();
-}
+using testing::hold;
+using testing::rest;
 
 Study study_of(const std::string& phases, const std::string& cycle, const std::string& model,
                double interval_s) {
-  std::string joints = kJoints;
-  joints.replace(joints.find("FATIGUE"), 7, model);
-  std::ostringstream s;
-  s << "name: t\ntask:\n  reporting_interval_s: " << interval_s << "\n  phases:\n"
-    << phases << cycle << joints;
-  return parse_study(s.str(), "t.yaml");
+  return testing::phase_study(phases, cycle, model, interval_s);
 }
 
 models::ThreeCompartmentParameters shoulder() {
@@ -188,7 +143,7 @@ TEST(PhaseCompartmentFatigue, SustainedHoldMatchesTheClosedForm) {
 // measured gap shrinks as 1/L_D: 8.1e-4, 7.9e-5, 1.1e-6 at t = 180 s for L_D = 10, 100, 1000 s⁻¹, peak 0.5),
 // and 0.5 % in endurance (measured ≤ 0.12 %).
 TEST(PhaseCompartmentFatigue, MotionAndRestAgainstCvodeAndTheExpandedReduction) {
-  const std::string clip = motion_file();
+  const std::string clip = testing::swing_clip_file("ergopop_phase_compartment_clip");
   for (const std::string model_name : {"three_compartment", "three_compartment_r"}) {
     const bool with_r = model_name == "three_compartment_r";
     const Study study = study_of("    - motion: {file: " + clip + "}\n" + rest(3.0),
@@ -243,7 +198,7 @@ TEST(PhaseCompartmentFatigue, MotionAndRestAgainstCvodeAndTheExpandedReduction) 
 TEST(PhaseCompartmentFatigue, RandomProfilesMatchTheExpandedReduction) {
   std::mt19937_64 random(20261216);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const std::string clip = motion_file();
+  const std::string clip = testing::swing_clip_file("ergopop_phase_compartment_clip");
   int exhausted = 0;
   for (int trial = 0; trial < 60; ++trial) {
     std::string phases;
@@ -333,9 +288,8 @@ TEST(PhaseCompartmentFatigue, RestRecoversAtRTimesR) {
 
 // A muscle group without a 3CC region is refused with the joint's place, as on the held route.
 TEST(PhaseCompartmentFatigue, GeneralMuscleGroupIsRefused) {
-  std::string text =
-      "name: t\ntask:\n  reporting_interval_s: 10\n  phases:\n" + hold(20.0, 30.0, 60.0) + kJoints;
-  text.replace(text.find("FATIGUE"), 7, "three_compartment");
+  std::string text = "name: t\ntask:\n  reporting_interval_s: 10\n  phases:\n" + hold(20.0, 30.0, 60.0) +
+                     testing::phase_joints("three_compartment");
   text.replace(text.find("muscle_group: shoulder"), 22, "muscle_group: general");
   const Study study = parse_study(text, "t.yaml");
   const PhaseTaskModel model(study);
@@ -387,7 +341,7 @@ seed: 5
 
 TEST(PhaseCompartmentFatigue, BatchSameBitsAsPerWorkerAndNoAllocation) {
   std::string text = kBatchStudy;
-  text.replace(text.find("CLIP"), 4, motion_file());
+  text.replace(text.find("CLIP"), 4, testing::swing_clip_file("ergopop_phase_compartment_clip"));
   const Study study = parse_study(text, "t.yaml");
   const PhaseTaskModel model(study);
   const std::vector<double> times = reporting_times(study.task);

@@ -8,8 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -20,63 +18,18 @@
 #include "studies/input/reporting_times.hpp"
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
+#include "tests/studies/pipeline/phase_study_text.hpp"
 
 namespace ergopop::studies {
 namespace {
 
-const char* kJoints = R"(population:
-  female_fraction: 0
-  reference_body: {stature_m: 1.759, mass_kg: 78.9}
-  male: {stature_m: 1.759, mass_kg: 78.9}
-joints:
-  - label: shoulder
-    joint: right_shoulder_flexion
-    muscle_group: shoulder
-    strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3, cv: 0.2}
-    fatigue_model: FATIGUE
-workers: 10
-seed: 1
-)";
-
-std::string with_model(std::string text, const std::string& model) {
-  text.replace(text.find("FATIGUE"), 7, model);
-  return text;
-}
-
-std::string hold(double duration_s, double force_n, double shoulder_deg) {
-  std::ostringstream s;
-  s << "    - hold:\n        duration_s: " << duration_s << "\n        state:\n          posture_deg: "
-    << "{right_shoulder_flexion: " << shoulder_deg << ", right_elbow_flexion: 20}\n"
-    << "          loads:\n            - point: right_hand\n              force_n: [0, 0, " << -force_n
-    << "]\n";
-  return s.str();
-}
-
-std::string rest(double duration_s) {
-  std::ostringstream s;
-  s << "    - rest: {duration_s: " << duration_s << "}\n";
-  return s.str();
-}
-
-// A short motion clip: the shoulder swings from 20° to 100° and back over 2 s at 50 Hz, 3 kg in the hand.
-std::string motion_file() {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "ergopop_phase_fatigue_clip.csv";
-  std::ofstream out(path);
-  out << "time_s,right_shoulder_flexion,right_elbow_flexion,right_hand_force_z_n\n";
-  for (int i = 0; i <= 100; ++i) {
-    const double t = 0.02 * i;
-    out << t << "," << 60.0 - 40.0 * std::cos(M_PI * t) << ",30," << -29.43 << "\n";
-  }
-  return path.string();
-}
+using testing::hold;
+using testing::phase_joints;
+using testing::rest;
 
 Study study_of(const std::string& phases, const std::string& cycle, const std::string& model,
                double interval_s) {
-  std::ostringstream s;
-  s << "name: t\ntask:\n  reporting_interval_s: " << interval_s << "\n  phases:\n"
-    << phases << cycle << with_model(kJoints, model);
-  return parse_study(s.str(), "t.yaml");
+  return testing::phase_study(phases, cycle, model, interval_s);
 }
 
 struct Expected {
@@ -140,7 +93,7 @@ bool expect_same(const Study& study, double strength_nm, double resistance_min, 
 TEST(PhaseFatigue, RandomProfilesMatchTheExpandedHistory) {
   std::mt19937_64 random(20261216);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const std::string clip = motion_file();
+  const std::string clip = testing::swing_clip_file("ergopop_phase_fatigue_clip");
   int exhausted = 0;
   for (int trial = 0; trial < 60; ++trial) {
     std::string phases;
@@ -203,7 +156,7 @@ TEST(PhaseFatigue, ExhaustionExactlyAtACycleBoundary) {
 // (a published, posture-independent strength: a calibrated one needs a loaded posture).
 TEST(PhaseFatigue, RestOnlyCycleNeverExhausts) {
   std::string text = "name: t\ntask:\n  reporting_interval_s: 5\n  phases:\n" + rest(10.0) +
-                     "  cycle: {repeat: 3}\n" + with_model(kJoints, "ma_recovery");
+                     "  cycle: {repeat: 3}\n" + phase_joints("ma_recovery");
   text.replace(
       text.find("{model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3, cv: 0.2}"),
       std::string("{model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3, cv: 0.2}")

@@ -12,36 +12,16 @@
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
+#include "tests/studies/pipeline/phase_study_text.hpp"
 
 namespace ergopop::studies {
 namespace {
 
-// A 10 s hold then a 20 s rest, reported every 10 s; `rate_line` sets the joint's recovery rate or not.
+// A 10 s hold of 30 N at 60° of shoulder flexion then a 20 s rest, reported every 10 s; `rate_line` sets
+// the joint's recovery rate or not.
 Study study_with(const std::string& rate_line) {
-  return parse_study(R"(name: t
-task:
-  reporting_interval_s: 10
-  phases:
-    - hold:
-        duration_s: 10
-        state:
-          posture_deg: {right_shoulder_flexion: 60, right_elbow_flexion: 20}
-          loads:
-            - {point: right_hand, force_n: [0, 0, -30]}
-    - rest: {duration_s: 20}
-  cycle: {repeat: 1}
-population:
-  female_fraction: 0
-  reference_body: {stature_m: 1.759, mass_kg: 78.9}
-  male: {stature_m: 1.759, mass_kg: 78.9}
-joints:
-  - label: shoulder
-    joint: right_shoulder_flexion
-    muscle_group: shoulder
-    strength: {model: calibrated, action: shoulder_flexion, relative_load_at_mean: 0.3, cv: 0.2}
-    fatigue_model: ma_recovery
-)" + rate_line + "workers: 10\nseed: 1\n",
-                     "t.yaml");
+  return testing::phase_study(testing::hold(10.0, 30.0, 60.0) + testing::rest(20.0), "  cycle: {repeat: 1}\n",
+                              "ma_recovery", 10.0, rate_line);
 }
 
 // The capacity at the rest's end (t = 30 s) of a worker holding f = 0.25 with m = 1 min.
