@@ -4,12 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
-#include "models/joint_strength.hpp"
 #include "models/three_compartment_model.hpp"
 #include "models/three_compartment_parameters.hpp"
 #include "studies/input/input_error.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
+#include "studies/pipeline/strength_lanes.hpp"
 
 namespace ergopop::studies {
 
@@ -41,12 +42,6 @@ PhaseCompartmentFatigueEvaluator::PhaseCompartmentFatigueEvaluator(const Study& 
   for (std::size_t j = 0; j < model.joint_count(); ++j) {
     const OutcomeJointSpec& spec = study.joints[j];
     if (!is_three_compartment(spec.fatigue_model)) continue;
-    // This kernel takes one strength per worker; anderson_2007's changes with every step.
-    if (model.step_strength(j))
-      throw InputError(
-          spec.source_location + ": joint '" + spec.label + "': fatigue_model '" + spec.fatigue_model +
-          "' with strength anderson_2007 is not supported for a task of phases yet (its strength "
-          "changes with every frame); use ma or ma_recovery for this joint");
     const ReportedJoint& reported = model.strengths().joints()[j];
     models::ThreeCompartmentParameters parameters;
     try {
@@ -80,11 +75,10 @@ PhaseCompartmentFatigueEvaluator::PhaseCompartmentFatigueEvaluator(const Study& 
   }
 }
 
-template <std::size_t L>
+template <std::size_t L, class Lanes>
 void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
                                                   const std::array<std::array<double, L>, 6>& body,
-                                                  const std::array<double, L>& inv_strength,
-                                                  const std::array<bool, L>& strong, std::size_t lanes,
+                                                  const Lanes& strength, std::size_t lanes,
                                                   std::span<CycleProbe> probes,
                                                   std::array<CycleProbe, L>& cycle,
                                                   std::span<std::uint64_t> capable_per_step) const noexcept {
@@ -96,7 +90,7 @@ void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
     const TorqueCoefficients& c = k[s];
     const double tau = c[0] * body[0][l] + c[1] * body[1][l] + c[2] * body[2][l] + c[3] * body[3][l] +
                        c[4] * body[4][l] + c[5] * body[5][l];
-    return std::abs(tau) * inv_strength[l];
+    return strength.relative_load(l, std::abs(tau), s);
   };
   // The map from the cycle's start, c ↦ a·c + b, and the critical start capacity so far.
   std::array<double, L> a;
@@ -144,7 +138,8 @@ void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
         const double up = u * growth;
         for (std::size_t l = 0; l < L; ++l) {
           const double f = load_of(s, l);
-          const double vp = v[l] + u * (lift - lift * joint.fatigue_per_recovery * f);
+          // At the step's start nothing of it has acted (f may be ∞ there: lift·f would be 0·∞).
+          const double vp = into_s > 0.0 ? v[l] + u * (lift - lift * joint.fatigue_per_recovery * f) : v[l];
           const double bound = larger(run_max[l], f * up - vp);
           probes[l * probe_count + p] = {{a0[l] / up, (b0[l] + vp) / up},
                                          larger(critical[l], (bound - b0[l]) / a0[l])};
@@ -165,7 +160,7 @@ void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
         u *= map.growth;
         if (!capable_per_step.empty()) {
           std::uint64_t capable = 0;
-          for (std::size_t l = 0; l < lanes; ++l) capable += strong[l] && f[l] < 1.0 ? 1U : 0U;
+          for (std::size_t l = 0; l < lanes; ++l) capable += strength.has_strength(l) && f[l] < 1.0 ? 1U : 0U;
           capable_per_step[step] += capable;
         }
         if (u > kLargestRunScale) {
@@ -186,8 +181,9 @@ void PhaseCompartmentFatigueEvaluator::cycle_pass(std::size_t j,
   for (std::size_t l = 0; l < L; ++l) cycle[l] = {{a[l], b[l]}, critical[l]};
 }
 
+template <class Strength>
 double PhaseCompartmentFatigueEvaluator::exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body,
-                                                             double inv_strength, double c,
+                                                             const Strength& strength, double c,
                                                              double limit_s) const noexcept {
   const Joint& joint = joints_[j];
   const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
@@ -206,8 +202,8 @@ double PhaseCompartmentFatigueEvaluator::exhaustion_in_cycle(std::size_t j, cons
       const TorqueCoefficients& kk = k[s];
       const double tau = kk[0] * body[0] + kk[1] * body[1] + kk[2] * body[2] + kk[3] * body[3] +
                          kk[4] * body[4] + kk[5] * body[5];
-      const double f = std::abs(tau) * inv_strength;
-      if (c <= f) return start[s];
+      const double f = strength.relative_load(std::abs(tau), s);
+      if (c <= f) return start[s];                                  // f = ∞ (S ≤ 0) included
       const double settles = 1.0 - joint.fatigue_per_recovery * f;  // c*
       const double end = settles + (c - settles) * keep;
       // c falls from c > f through f toward c* < f: c(t) = c* + (c − c*)·e^{−R t} = f.
@@ -218,12 +214,13 @@ double PhaseCompartmentFatigueEvaluator::exhaustion_in_cycle(std::size_t j, cons
   return std::numeric_limits<double>::infinity();
 }
 
+template <class Strength>
 ShiftOutcome PhaseCompartmentFatigueEvaluator::finish(std::size_t j, const TorqueCoefficients& body,
-                                                      double inv_strength, const CycleProbe& cycle,
+                                                      const Strength& strength, const CycleProbe& cycle,
                                                       std::span<const CycleProbe> probes,
                                                       std::span<double> capacity_out) const noexcept {
   return outcome(cycle, probes, capacity_out, [&](double c, double limit_s) {
-    return exhaustion_in_cycle(j, body, inv_strength, c, limit_s);
+    return exhaustion_in_cycle(j, body, strength, c, limit_s);
   });
 }
 
@@ -231,10 +228,10 @@ ShiftOutcome PhaseCompartmentFatigueEvaluator::evaluate(std::size_t j, const Wor
                                                         std::span<CycleProbe> probes,
                                                         std::span<double> capacity_out) const noexcept {
   const ReportedJoint& joint = model_->strengths().joints()[j];
-  const double strength_nm = models::strength_at_percentile(
-      joint.worker_strength(worker.sex, worker.age_years, worker.stature_m, worker.mass_kg),
-      worker.strength_z[joint.action_slot]);
-  return evaluate(j, body_factors(worker.stature_m, worker.mass_kg), strength_nm, probes, capacity_out);
+  const TorqueCoefficients body = body_factors(worker.stature_m, worker.mass_kg);
+  if (const StepStrengthTable* table = model_->step_strength(j))
+    return evaluate(j, body, worker_step_strength(*table, joint, worker), probes, capacity_out);
+  return evaluate(j, body, worker_strength_nm(joint, worker), probes, capacity_out);
 }
 
 ShiftOutcome PhaseCompartmentFatigueEvaluator::evaluate(std::size_t j, const TorqueCoefficients& body,
@@ -242,46 +239,73 @@ ShiftOutcome PhaseCompartmentFatigueEvaluator::evaluate(std::size_t j, const Tor
                                                         std::span<double> capacity_out) const noexcept {
   // No strength (the normal law's far lower tail): the first load cannot be held.
   if (!(strength_nm > 0.0)) return no_strength(capacity_out);
+  return evaluate_with(j, body, SingleStrength{1.0 / strength_nm}, probes, capacity_out);
+}
+
+ShiftOutcome PhaseCompartmentFatigueEvaluator::evaluate(std::size_t j, const TorqueCoefficients& body,
+                                                        const WorkerStepStrength& strength,
+                                                        std::span<CycleProbe> probes,
+                                                        std::span<double> capacity_out) const noexcept {
+  return evaluate_with(j, body, strength, probes, capacity_out);
+}
+
+template <class Strength>
+ShiftOutcome PhaseCompartmentFatigueEvaluator::evaluate_with(std::size_t j, const TorqueCoefficients& body,
+                                                             const Strength& strength,
+                                                             std::span<CycleProbe> probes,
+                                                             std::span<double> capacity_out) const noexcept {
   std::array<std::array<double, 1>, 6> lane_body;
   for (std::size_t i = 0; i < 6; ++i) lane_body[i][0] = body[i];
-  const std::array<double, 1> inv_strength{1.0 / strength_nm};
+  // The one-lane policy of this worker's strength, the arithmetic of evaluate_batch's lanes.
+  const auto lane = [&] {
+    if constexpr (std::is_same_v<Strength, SingleStrength>)
+      return SingleStrengthLanes<1>{{strength.inv_strength_nm}, {true}};
+    else
+      return StepStrengthLanes<1>{{strength}};
+  }();
   std::array<CycleProbe, 1> cycle;
-  cycle_pass<1>(j, lane_body, inv_strength, {true}, 1, probes, cycle, {});
-  return finish(j, body, inv_strength[0], cycle[0], probes, capacity_out);
+  cycle_pass<1>(j, lane_body, lane, 1, probes, cycle, {});
+  return finish(j, body, strength, cycle[0], probes, capacity_out);
 }
 
 void PhaseCompartmentFatigueEvaluator::evaluate_batch(
     std::size_t j, const WorkerBatch& batch, std::size_t lanes, std::span<CycleProbe> probes,
     std::span<double> capacity_out, std::span<ShiftOutcome> out,
     std::span<std::uint64_t> capable_per_step) const noexcept {
-  constexpr std::size_t L = kWorkerBatch;
   const ReportedJoint& joint = model_->strengths().joints()[j];
+  if (const StepStrengthTable* table = model_->step_strength(j)) {
+    evaluate_lanes(j, batch, lanes, step_strength_lanes(*table, joint, batch), probes, capacity_out, out,
+                   capable_per_step);
+    return;
+  }
+  evaluate_lanes(j, batch, lanes, single_strength_lanes(joint, batch), probes, capacity_out, out,
+                 capable_per_step);
+}
+
+template <class Lanes>
+void PhaseCompartmentFatigueEvaluator::evaluate_lanes(
+    std::size_t j, const WorkerBatch& batch, std::size_t lanes, const Lanes& strength,
+    std::span<CycleProbe> probes, std::span<double> capacity_out, std::span<ShiftOutcome> out,
+    std::span<std::uint64_t> capable_per_step) const noexcept {
+  constexpr std::size_t L = kWorkerBatch;
   const std::size_t probe_count = probe_offset_s_.size();
   const std::size_t time_count = time_cycle_.size();
-  // Per lane: strength and body factors (a lane without strength runs with f = 0, unused).
-  std::array<double, L> inv_strength{};
   std::array<std::array<double, L>, 6> body{};
-  std::array<bool, L> strong{};
   for (std::size_t l = 0; l < L; ++l) {
-    const double strength_nm = models::strength_at_percentile(
-        joint.worker_strength(batch.sex[l], batch.age_years[l], batch.stature_m[l], batch.mass_kg[l]),
-        batch.strength_z[joint.action_slot][l]);
-    strong[l] = strength_nm > 0.0;
-    inv_strength[l] = strong[l] ? 1.0 / strength_nm : 0.0;
     const TorqueCoefficients factors = body_factors(batch.stature_m[l], batch.mass_kg[l]);
     for (std::size_t i = 0; i < 6; ++i) body[i][l] = factors[i];
   }
   std::array<CycleProbe, L> cycle;
-  cycle_pass<L>(j, body, inv_strength, strong, lanes, probes, cycle, capable_per_step);
+  cycle_pass<L>(j, body, strength, lanes, probes, cycle, capable_per_step);
   for (std::size_t l = 0; l < lanes; ++l) {
     const std::span<double> lane_capacity = capacity_out.subspan(l * time_count, time_count);
-    if (!strong[l]) {
+    if (!strength.has_strength(l)) {
       out[l] = no_strength(lane_capacity);
       continue;
     }
     const TorqueCoefficients lane_body{body[0][l], body[1][l], body[2][l],
                                        body[3][l], body[4][l], body[5][l]};
-    out[l] = finish(j, lane_body, inv_strength[l], cycle[l], probes.subspan(l * probe_count, probe_count),
+    out[l] = finish(j, lane_body, strength.lane(l), cycle[l], probes.subspan(l * probe_count, probe_count),
                     lane_capacity);
   }
 }

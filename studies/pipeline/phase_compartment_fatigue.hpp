@@ -36,6 +36,13 @@
 // (tests/studies/pipeline/phase_compartment_fatigue_test.cpp,
 // tests/studies/runs/phase_compartment_run_test.cpp). Parameters F, R, r belong to the joint's region
 // (three_compartment_region_of, as the held route), so workers differ by f alone.
+//
+// Strength (studies/pipeline/strength_lanes.hpp, as the Ma kernel): f_k = |τ_k|/S, one strength per worker,
+// or for anderson_2007 the worker's S_k at step k's angle and rate
+// (studies/pipeline/phase_step_strength.hpp). Nothing above needs f constant across steps. A step with S_k ≤
+// 0 has f = ∞ (c* = −∞): the worker cannot hold it and is exhausted at its start; its bounds are +∞ (critical
+// capacity ∞: the first cycle exhausts, at that step's start at the latest), and a probe at its start maps
+// the capacity there without the step.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -44,6 +51,7 @@
 
 #include "studies/input/study.hpp"
 #include "studies/pipeline/cycle_reporting.hpp"
+#include "studies/pipeline/phase_step_strength.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
 
@@ -70,6 +78,10 @@ class PhaseCompartmentFatigueEvaluator : public CycleReporting {
   // The same for a worker of strength `strength_nm` and body factors `body` (phase_task_model.hpp).
   ShiftOutcome evaluate(std::size_t j, const TorqueCoefficients& body, double strength_nm,
                         std::span<CycleProbe> probes, std::span<double> capacity_out) const noexcept;
+  // The same for a worker whose strength changes with the step (an anderson_2007 joint,
+  // PhaseTaskModel::step_strength).
+  ShiftOutcome evaluate(std::size_t j, const TorqueCoefficients& body, const WorkerStepStrength& strength,
+                        std::span<CycleProbe> probes, std::span<double> capacity_out) const noexcept;
   // The eight workers of `batch`, bitwise as evaluate() gives each; arguments as
   // PhaseFatigueEvaluator::evaluate_batch. Allocation-free.
   void evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
@@ -95,18 +107,29 @@ class PhaseCompartmentFatigueEvaluator : public CycleReporting {
     std::vector<Step> steps;            // empty: not a 3CC joint
   };
   // One pass over the cycle for L lanes at once (L = 1: evaluate, L = kWorkerBatch: evaluate_batch, the
-  // same arithmetic per lane): each lane's cycle map and critical capacity, its probes (lane-major, L ×
-  // probe_count()), and per step the capable among the first `lanes` strong lanes.
-  template <std::size_t L>
-  void cycle_pass(std::size_t j, const std::array<std::array<double, L>, 6>& body,
-                  const std::array<double, L>& inv_strength, const std::array<bool, L>& strong,
+  // same arithmetic per lane; `strength`: strength_lanes.hpp's Lanes of L): each lane's cycle map and
+  // critical capacity, its probes (lane-major, L × probe_count()), and per step the capable among the first
+  // `lanes` lanes with strength.
+  template <std::size_t L, class Lanes>
+  void cycle_pass(std::size_t j, const std::array<std::array<double, L>, 6>& body, const Lanes& strength,
                   std::size_t lanes, std::span<CycleProbe> probes, std::array<CycleProbe, L>& cycle,
                   std::span<std::uint64_t> capable_per_step) const noexcept;
-  [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body, double inv_strength,
-                                           double c, double limit_s) const noexcept;
-  [[nodiscard]] ShiftOutcome finish(std::size_t j, const TorqueCoefficients& body, double inv_strength,
+  // `Strength`: one worker's (SingleStrength or WorkerStepStrength).
+  template <class Strength>
+  [[nodiscard]] ShiftOutcome evaluate_with(std::size_t j, const TorqueCoefficients& body,
+                                           const Strength& strength, std::span<CycleProbe> probes,
+                                           std::span<double> capacity_out) const noexcept;
+  template <class Strength>
+  [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const TorqueCoefficients& body,
+                                           const Strength& strength, double c, double limit_s) const noexcept;
+  template <class Strength>
+  [[nodiscard]] ShiftOutcome finish(std::size_t j, const TorqueCoefficients& body, const Strength& strength,
                                     const CycleProbe& cycle, std::span<const CycleProbe> probes,
                                     std::span<double> capacity_out) const noexcept;
+  template <class Lanes>
+  void evaluate_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes, const Lanes& strength,
+                      std::span<CycleProbe> probes, std::span<double> capacity_out,
+                      std::span<ShiftOutcome> out, std::span<std::uint64_t> capable_per_step) const noexcept;
 
   const PhaseTaskModel* model_;
   std::vector<Joint> joints_;

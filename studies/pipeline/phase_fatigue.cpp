@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "models/joint_strength.hpp"
+#include "studies/pipeline/strength_lanes.hpp"
 
 namespace ergopop::studies {
 
@@ -41,36 +41,6 @@ inline double larger(double current, double candidate) noexcept {
 inline double grown(double ainv, double f, double elapsed_s, double inv_m_s) noexcept {
   return elapsed_s > 0.0 ? ainv * std::exp(f * elapsed_s * inv_m_s) : ainv;
 }
-
-// One strength per worker: f = |τ|·(1/S).
-struct SingleStrength {
-  double inv_strength_nm = 0.0;
-  [[nodiscard]] double relative_load(double torque_abs_nm, std::size_t /*step*/) const noexcept {
-    return torque_abs_nm * inv_strength_nm;
-  }
-};
-
-struct SingleStrengthLanes {
-  std::array<double, kWorkerBatch> inv_strength_nm{};
-  std::array<bool, kWorkerBatch> strong{};  // a lane without strength runs with f = 0, unused
-  [[nodiscard]] double relative_load(std::size_t l, double torque_abs_nm,
-                                     std::size_t /*step*/) const noexcept {
-    return torque_abs_nm * inv_strength_nm[l];
-  }
-  [[nodiscard]] bool has_strength(std::size_t l) const noexcept { return strong[l]; }
-  [[nodiscard]] SingleStrength lane(std::size_t l) const noexcept { return {inv_strength_nm[l]}; }
-};
-
-// anderson_2007: each lane's strength at every step (a non-positive one is f = ∞ at that step, not "no
-// strength": the worker may hold the steps before it).
-struct StepStrengthLanes {
-  std::array<WorkerStepStrength, kWorkerBatch> worker{};
-  [[nodiscard]] double relative_load(std::size_t l, double torque_abs_nm, std::size_t step) const noexcept {
-    return worker[l].relative_load(torque_abs_nm, step);
-  }
-  [[nodiscard]] bool has_strength(std::size_t /*l*/) const noexcept { return true; }
-  [[nodiscard]] const WorkerStepStrength& lane(std::size_t l) const noexcept { return worker[l]; }
-};
 
 }  // namespace
 
@@ -166,15 +136,9 @@ ShiftOutcome PhaseFatigueEvaluator::evaluate(std::size_t j, const WorkerDraws& w
   const TorqueCoefficients body = body_factors(worker.stature_m, worker.mass_kg);
   const double resistance_min = worker.resistance_min[joint.group_slot];
   if (const StepStrengthTable* table = model_->step_strength(j))
-    return evaluate(
-        j, body,
-        table->worker(joint.published_law[static_cast<std::size_t>(models::sex_index(worker.sex))],
-                      worker.sex, worker.age_years, worker.stature_m, worker.mass_kg,
-                      worker.strength_z[joint.action_slot]),
-        resistance_min, probes, capacity_out);
-  const double strength_nm = models::strength_at_percentile(
-      joint.worker_strength(worker.sex, worker.age_years, worker.stature_m, worker.mass_kg),
-      worker.strength_z[joint.action_slot]);
+    return evaluate(j, body, worker_step_strength(*table, joint, worker), resistance_min, probes,
+                    capacity_out);
+  const double strength_nm = worker_strength_nm(joint, worker);
   return evaluate(j, body, strength_nm, resistance_min, probes, capacity_out);
 }
 
@@ -211,13 +175,8 @@ double PhaseFatigueEvaluator::relative_load(std::size_t j, std::size_t step,
   const double torque_abs_nm =
       std::abs(torque_nm(model_->coefficients(j)[step], body_factors(worker.stature_m, worker.mass_kg)));
   if (const StepStrengthTable* table = model_->step_strength(j))
-    return table
-        ->worker(joint.published_law[static_cast<std::size_t>(models::sex_index(worker.sex))], worker.sex,
-                 worker.age_years, worker.stature_m, worker.mass_kg, worker.strength_z[joint.action_slot])
-        .relative_load(torque_abs_nm, step);
-  const double strength_nm = models::strength_at_percentile(
-      joint.worker_strength(worker.sex, worker.age_years, worker.stature_m, worker.mass_kg),
-      worker.strength_z[joint.action_slot]);
+    return worker_step_strength(*table, joint, worker).relative_load(torque_abs_nm, step);
+  const double strength_nm = worker_strength_nm(joint, worker);
   return strength_nm > 0.0 ? torque_abs_nm / strength_nm : std::numeric_limits<double>::infinity();
 }
 
@@ -236,24 +195,13 @@ void PhaseFatigueEvaluator::evaluate_batch(std::size_t j, const WorkerBatch& bat
                                            std::span<ShiftOutcome> out,
                                            std::span<std::uint64_t> capable_per_step) const noexcept {
   const ReportedJoint& joint = model_->strengths().joints()[j];
-  const DoubleLanes& z = batch.strength_z[joint.action_slot];
   if (const StepStrengthTable* table = model_->step_strength(j)) {
-    StepStrengthLanes strength;
-    for (std::size_t l = 0; l < kWorkerBatch; ++l)
-      strength.worker[l] =
-          table->worker(joint.published_law[static_cast<std::size_t>(models::sex_index(batch.sex[l]))],
-                        batch.sex[l], batch.age_years[l], batch.stature_m[l], batch.mass_kg[l], z[l]);
-    evaluate_lanes(j, batch, lanes, strength, probes, capacity_out, out, capable_per_step);
+    evaluate_lanes(j, batch, lanes, step_strength_lanes(*table, joint, batch), probes, capacity_out, out,
+                   capable_per_step);
     return;
   }
-  SingleStrengthLanes strength;
-  for (std::size_t l = 0; l < kWorkerBatch; ++l) {
-    const double strength_nm = models::strength_at_percentile(
-        joint.worker_strength(batch.sex[l], batch.age_years[l], batch.stature_m[l], batch.mass_kg[l]), z[l]);
-    strength.strong[l] = strength_nm > 0.0;
-    strength.inv_strength_nm[l] = strength.strong[l] ? 1.0 / strength_nm : 0.0;
-  }
-  evaluate_lanes(j, batch, lanes, strength, probes, capacity_out, out, capable_per_step);
+  evaluate_lanes(j, batch, lanes, single_strength_lanes(joint, batch), probes, capacity_out, out,
+                 capable_per_step);
 }
 
 template <class Lanes>

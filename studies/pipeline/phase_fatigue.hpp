@@ -17,8 +17,9 @@
 //
 // The relative load of step k is f_k = |τ_k|/S: one strength per worker (calibrated, harbo_2012, and
 // harbo_2012_angle folded into the terms), or for anderson_2007 the worker's strength S_k at that step's
-// angle and rate (studies/pipeline/phase_step_strength.hpp); the kernels are one template over the two, so
-// the single-strength route keeps its arithmetic.
+// angle and rate (studies/pipeline/phase_step_strength.hpp); the kernels are one template over the two
+// (studies/pipeline/strength_lanes.hpp, shared with the 3CC kernel), so the single-strength route keeps its
+// arithmetic.
 //
 // Exhausted, the probes and the reporting times: studies/pipeline/cycle_reporting.hpp.
 #include <cstdint>
@@ -77,8 +78,8 @@ class PhaseFatigueEvaluator : public CycleReporting {
                       std::span<std::uint64_t> capable_per_step = {}) const noexcept;
 
  private:
-  // `Strength` gives f = strength.relative_load(|τ|, step) for one worker (phase_fatigue.cpp: one strength,
-  // or WorkerStepStrength); `Lanes` the same for the eight lanes of a batch.
+  // `Strength` gives f = strength.relative_load(|τ|, step) for one worker (SingleStrength or
+  // WorkerStepStrength); `Lanes` the same for the eight lanes of a batch (strength_lanes.hpp).
   template <class Strength>
   [[nodiscard]] ShiftOutcome evaluate_with(std::size_t j, const TorqueCoefficients& body,
                                            const Strength& strength, double resistance_min,

@@ -17,6 +17,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "models/fatigue_model.hpp"
@@ -27,6 +28,7 @@
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
+#include "tests/studies/pipeline/compartment_reduction.hpp"
 #include "tests/studies/pipeline/phase_study_text.hpp"
 #include "tests/support/counting_operator_new.hpp"
 
@@ -80,42 +82,12 @@ std::vector<models::LoadSegment> expanded_history(const Study& study, const Phas
   return history;
 }
 
-// The second algorithm for the reduction: each segment's closed form c(t) = c* + (c₀ − c*)·e^{−R_eff t},
-// segment after segment of the expanded history; exhaustion at the first t with c(t) ≤ f in work, found
-// by bisection on the segment where it happens (no crossing formula, no cycle algebra).
+// The second algorithm for the reduction: the expanded history segment by segment
+// (tests/studies/pipeline/compartment_reduction.hpp).
 Evaluated reduced_expanded(const std::vector<models::LoadSegment>& history, const std::vector<double>& times,
                            const models::ThreeCompartmentParameters& p, double rest_multiplier) {
-  Evaluated e{{}, std::vector<double>(times.size(), kExhaustedCapacity)};
-  const auto at = [&](double c0, double f, double t) {
-    const double rate = f > 0.0 ? p.recovery_rate_per_s : p.recovery_rate_per_s * rest_multiplier;
-    const double settles = 1.0 - p.fatigue_rate_per_s * f / rate;
-    return settles + (c0 - settles) * std::exp(-rate * t);
-  };
-  double c = 1.0;
-  double start = 0.0;
-  std::size_t next_time = 0;
-  for (const models::LoadSegment& segment : history) {
-    const double f = segment.relative_load;
-    const double end_c = at(c, f, segment.duration_s);
-    if (f > 0.0 && (c <= f || end_c <= f)) {
-      double lo = 0.0;
-      double hi = c <= f ? 0.0 : segment.duration_s;
-      for (int i = 0; i < 200 && hi > lo; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (at(c, f, mid) <= f ? hi : lo) = mid;
-      }
-      e.outcome.endurance_s = start + hi;
-      for (; next_time < times.size() && times[next_time] <= e.outcome.endurance_s; ++next_time)
-        e.capacity[next_time] = at(c, f, times[next_time] - start);
-      return e;
-    }
-    for (; next_time < times.size() && times[next_time] < start + segment.duration_s; ++next_time)
-      e.capacity[next_time] = at(c, f, times[next_time] - start);
-    c = end_c;
-    start += segment.duration_s;
-  }
-  for (; next_time < times.size(); ++next_time) e.capacity[next_time] = c;
-  return e;
+  testing::ReducedOutcome e = testing::reduced_expanded(history, times, p, rest_multiplier);
+  return {e.outcome, std::move(e.capacity)};
 }
 
 // Analytic identity: a sustained hold from fresh, repeated back to back (a cycle without rest is one
