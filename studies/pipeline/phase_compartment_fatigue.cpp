@@ -272,14 +272,10 @@ void PhaseCompartmentFatigueEvaluator::evaluate_batch(
     std::size_t j, const WorkerBatch& batch, std::size_t lanes, std::span<CycleProbe> probes,
     std::span<double> capacity_out, std::span<ShiftOutcome> out,
     std::span<std::uint64_t> capable_per_step) const noexcept {
-  const ReportedJoint& joint = model_->strengths().joints()[j];
-  if (const StepStrengthTable* table = model_->step_strength(j)) {
-    evaluate_lanes(j, batch, lanes, step_strength_lanes(*table, joint, batch), probes, capacity_out, out,
-                   capable_per_step);
-    return;
-  }
-  evaluate_lanes(j, batch, lanes, single_strength_lanes(joint, batch), probes, capacity_out, out,
-                 capable_per_step);
+  with_strength_lanes(
+      model_->step_strength(j), model_->strengths().joints()[j], batch, [&](const auto& strength) {
+        evaluate_lanes(j, batch, lanes, strength, probes, capacity_out, out, capable_per_step);
+      });
 }
 
 template <class Lanes>

@@ -95,4 +95,16 @@ struct StepStrengthLanes {
   return strength;
 }
 
+// Calls `evaluate(lanes)` with the eight lanes of `batch` at joint `joint` of `model`: a strength per step
+// for an anderson_2007 joint (`table`, PhaseTaskModel::step_strength), else one strength per worker; what
+// both phase kernels' evaluate_batch dispatch on.
+template <class Evaluate>
+void with_strength_lanes(const StepStrengthTable* table, const ReportedJoint& joint, const WorkerBatch& batch,
+                         Evaluate&& evaluate) {
+  if (table)
+    evaluate(step_strength_lanes(*table, joint, batch));
+  else
+    evaluate(single_strength_lanes(joint, batch));
+}
+
 }  // namespace ergopop::studies

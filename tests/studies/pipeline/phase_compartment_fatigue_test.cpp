@@ -66,20 +66,7 @@ Evaluated evaluate(const Study& study, const PhaseTaskModel& model, double stren
 // The whole task's steps, cycle after cycle, as relative loads of the reference body.
 std::vector<models::LoadSegment> expanded_history(const Study& study, const PhaseTaskModel& model,
                                                   double strength_nm) {
-  std::vector<models::LoadSegment> history;
-  double elapsed = 0.0;
-  const double end = study.task.duration_s;
-  while (elapsed < end - 1e-12) {
-    for (std::size_t s = 0; s < model.step_count() && elapsed < end - 1e-12; ++s) {
-      const TorqueCoefficients& k = model.coefficients(0)[s];
-      double tau = 0.0;
-      for (std::size_t i = 0; i < 6; ++i) tau += k[i] * kReferenceBody[i];
-      const double duration = std::min(model.step_duration_s()[s], end - elapsed);
-      history.push_back({duration, std::abs(tau) / strength_nm});
-      elapsed += duration;
-    }
-  }
-  return history;
+  return testing::expanded_history(study, model, kReferenceBody, strength_nm);
 }
 
 // The second algorithm for the reduction: the expanded history segment by segment

@@ -41,19 +41,7 @@ struct Expected {
 Expected expanded(const Study& study, const PhaseTaskModel& model, const TorqueCoefficients& body,
                   double strength_nm, double resistance_min, bool recovers,
                   const std::vector<double>& times) {
-  std::vector<models::LoadSegment> history;
-  double elapsed = 0.0;
-  const double end = study.task.duration_s;
-  while (elapsed < end - 1e-12) {
-    for (std::size_t s = 0; s < model.step_count() && elapsed < end - 1e-12; ++s) {
-      const TorqueCoefficients& k = model.coefficients(0)[s];
-      double tau = 0.0;
-      for (std::size_t i = 0; i < 6; ++i) tau += k[i] * body[i];
-      const double duration = std::min(model.step_duration_s()[s], end - elapsed);
-      history.push_back({duration, std::abs(tau) / strength_nm});
-      elapsed += duration;
-    }
-  }
+  const std::vector<models::LoadSegment> history = testing::expanded_history(study, model, body, strength_nm);
   const models::MaRecoveryModel ma(resistance_min, recovers ? models::kMaRecoveryRatePerMin : 0.0);
   Expected e{ma.endurance_s(history), std::vector<double>(times.size())};
   ma.capacity(history, times, e.capacity);

@@ -1,13 +1,17 @@
 #pragma once
 // The small tasks of phases the phase kernels' tests are built from: one shoulder joint under a chosen
 // fatigue model, holds of a load in the right hand, rests, and a short swing of the arm as a motion clip.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "models/fatigue_model.hpp"
 #include "studies/input/study_parser.hpp"
+#include "studies/pipeline/phase_task_model.hpp"
 
 namespace ergopop::studies::testing {
 
@@ -72,6 +76,26 @@ inline Study phase_study(const std::string& phases, const std::string& cycle, co
   s << "name: t\ntask:\n  reporting_interval_s: " << interval_s << "\n  phases:\n"
     << phases << cycle << joints;
   return parse_study(s.str(), "t.yaml");
+}
+
+// The second algorithm's input: the whole task's steps, cycle after cycle (the last cut at the task's end),
+// as the relative loads |τ|/S of joint 0 for the body factors `body` and strength `strength_nm`.
+inline std::vector<models::LoadSegment> expanded_history(const Study& study, const PhaseTaskModel& model,
+                                                         const TorqueCoefficients& body, double strength_nm) {
+  std::vector<models::LoadSegment> history;
+  double elapsed = 0.0;
+  const double end = study.task.duration_s;
+  while (elapsed < end - 1e-12) {
+    for (std::size_t s = 0; s < model.step_count() && elapsed < end - 1e-12; ++s) {
+      const TorqueCoefficients& k = model.coefficients(0)[s];
+      double tau = 0.0;
+      for (std::size_t i = 0; i < 6; ++i) tau += k[i] * body[i];
+      const double duration = std::min(model.step_duration_s()[s], end - elapsed);
+      history.push_back({duration, std::abs(tau) / strength_nm});
+      elapsed += duration;
+    }
+  }
+  return history;
 }
 
 }  // namespace ergopop::studies::testing
