@@ -1,8 +1,20 @@
 include(GoogleTest)
 
-# One test program per file, tests/<folder>/<name>_test.cpp -> ergopop_<folder>_<name>_test (slashes as
-# underscores), linked to its own layer's library only, so that a test cannot lean on a layer above the one it
-# tests and a single concept's tests build and run on their own.
+# One test program per layer: tests/<folder>/*_test.cpp -> ergopop_<folder>_tests (slashes as underscores),
+# linked to its own layer's library only, so that a test cannot lean on a layer above the one it tests.
+# gtest_discover_tests still makes one ctest test per TEST, so a layer's program is one link, not one per
+# file, and no test is lost: every file keeps its helpers in an anonymous namespace and no two files of a
+# layer share a test suite name (a suite named twice would be one suite to GoogleTest). The glob picks up a
+# new *_test.cpp at the next build (CONFIGURE_DEPENDS).
+#
+# A file is a program of its own, ergopop_<folder>_<name> as before, when it
+# - includes tests/support/counting_operator_new.hpp: it replaces the global operator new, which must
+#   happen once per program and would count every other file's allocations too;
+# - is in `slow_test_files`: its tests take more than 2 s each (Release, 2 cores; each builds a 3CC table
+#   under a work-rest schedule, studies/pipeline/joint_fatigue_evaluator.hpp) and get the label `slow`
+#   besides their folder's, so that `ctest -LE slow` is the quick loop. The label is set per program by a
+#   script ctest includes after the discovered tests (gtest_discover_tests' PROPERTIES flattens a list
+#   value, CMake 3.25), from the list of test names discovery leaves in <program>_TESTS.
 set(test_layers
     "distributions=ergopop::distributions"
     "models=ergopop::models"
@@ -13,43 +25,54 @@ set(test_layers
     "studies/runs=ergopop::studies_runs"
     "reports=ergopop::reports"
     "app=ergopop::reports")
-# Programs with a test that takes more than 2 s (Release, 2 cores; each builds a 3CC table under a work-rest
-# schedule, studies/pipeline/joint_fatigue_evaluator.hpp): their tests get the label `slow` besides their
-# folder's, so that `ctest -LE slow` is the quick loop. The label is per program, not per test. It is set by a
-# script ctest includes after the discovered tests (gtest_discover_tests' PROPERTIES flattens a list value,
-# CMake 3.25), from the list of test names discovery leaves in <program>_TESTS.
-set(slow_test_programs
-    ergopop_studies_pipeline_joint_fatigue_evaluator_test
-    ergopop_studies_runs_scheduled_population_test)
+set(slow_test_files
+    studies/pipeline/joint_fatigue_evaluator_test.cpp
+    studies/runs/scheduled_population_test.cpp)
+foreach(file ${slow_test_files})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+    message(FATAL_ERROR "tests/CMakeLists.txt: slow_test_files names tests/${file}, which does not exist")
+  endif()
+endforeach()
+
+function(ergopop_add_test_program target folder sources libraries)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${libraries} GTest::gtest GTest::gmock GTest::gtest_main
+                                          ergopop_warnings)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE ERGOPOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               ERGOPOP_EXE="$<TARGET_FILE:ergopop>")
+  if(folder STREQUAL "app")
+    add_dependencies(${target} ergopop)
+  endif()
+  string(REPLACE "/" "_" label ${folder})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+endfunction()
+
 set(slow_labels_script "")
 foreach(entry ${test_layers})
   string(REPLACE "=" ";" parts "${entry}")
   list(POP_FRONT parts folder)
   string(REPLACE "/" "_" prefix ${folder})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  set(layer_sources "")
   foreach(source ${test_sources})
     get_filename_component(name ${source} NAME_WE)
-    set(target ergopop_${prefix}_${name})
-    add_executable(${target} ${source})
-    target_link_libraries(${target} PRIVATE ${parts} GTest::gtest GTest::gmock GTest::gtest_main ergopop_warnings)
-    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
-    target_compile_definitions(${target} PRIVATE ERGOPOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                 ERGOPOP_EXE="$<TARGET_FILE:ergopop>")
-    if(folder STREQUAL "app")
-      add_dependencies(${target} ergopop)
-    endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${prefix})
-    if(target IN_LIST slow_test_programs)
-      string(APPEND slow_labels_script
-             "if(${target}_TESTS)\n"
-             "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${prefix};slow\")\n"
-             "endif()\n")
+    file(STRINGS ${source} replaces_new REGEX "#include \"tests/support/counting_operator_new.hpp\"")
+    if(${folder}/${name}.cpp IN_LIST slow_test_files OR replaces_new)
+      set(target ergopop_${prefix}_${name})
+      ergopop_add_test_program(${target} ${folder} ${source} "${parts}")
+      if(${folder}/${name}.cpp IN_LIST slow_test_files)
+        string(APPEND slow_labels_script
+               "if(${target}_TESTS)\n"
+               "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${prefix};slow\")\n"
+               "endif()\n")
+      endif()
+    else()
+      list(APPEND layer_sources ${source})
     endif()
   endforeach()
-endforeach()
-foreach(target ${slow_test_programs})
-  if(NOT TARGET ${target})
-    message(FATAL_ERROR "tests/CMakeLists.txt: slow_test_programs names ${target}, which is no test program")
+  if(layer_sources)
+    ergopop_add_test_program(ergopop_${prefix}_tests ${folder} "${layer_sources}" "${parts}")
   endif()
 endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/slow_labels.cmake "${slow_labels_script}")
