@@ -3,7 +3,10 @@
 # to it, by the corpus's own run_case.sh. CONFIGURE_DEPENDS: a new case folder is picked up by the next build
 # without a manual re-configure. A folder without args is a half-written case: say so rather than silently
 # test nothing. Most cases take at most 2 s under ASan, and a minute means a hang, not a slow machine; a case
-# that is slow on purpose gives its own limit in `timeout_s`.
+# that is slow on purpose gives its own limit in `timeout_s`. A case whose folder holds `release_only` (one
+# line: which case runs the same work under the sanitizers) is registered in every build but disabled in the
+# ASan/UBSan one (ERGOPOP_SANITIZE), where ctest lists it as "Not Run (Disabled)": the whole-shift cases that
+# repeat a work-rest search another case already runs there cost minutes of the sanitizer run each.
 function(ergopop_add_case_corpus corpus)
   file(GLOB case_entries LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
   foreach(case_dir ${case_entries})
@@ -22,5 +25,8 @@ function(ergopop_add_case_corpus corpus)
       file(STRINGS ${case_dir}/timeout_s timeout LIMIT_COUNT 1)
     endif()
     set_tests_properties(${corpus}.${case} PROPERTIES LABELS ${corpus} TIMEOUT ${timeout})
+    if(ERGOPOP_SANITIZE AND EXISTS ${case_dir}/release_only)
+      set_tests_properties(${corpus}.${case} PROPERTIES DISABLED TRUE)
+    endif()
   endforeach()
 endfunction()
