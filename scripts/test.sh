@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite: the release build, the Debian packages
 # unpacked and run (scripts/check_package.sh), the ASan + UBSan build of the same tests, then libFuzzer on
-# the parsers. This is the README's test command and what CI runs.
+# the parsers. This is the README's test command and what CI runs. Each build's tests run in two tiers: the
+# quick one first, stopping at the first failure, then the tests labelled `slow` (the 3CC-table programs and
+# the whole-shift golden cases, tests/CMakeLists.txt and tests/case_corpus.cmake); one ctest line per tier.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
@@ -9,10 +11,13 @@ jobs=$(nproc)
 
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
-ctest --preset release -j "$jobs"
+ctest --preset release -j "$jobs" -LE slow --stop-on-failure
+ctest --preset release -j "$jobs" -L slow
 bash scripts/check_package.sh build/release
 
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize -j "$jobs"
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --preset sanitize -j "$jobs"
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+ctest --preset sanitize -j "$jobs" -LE slow --stop-on-failure
+ctest --preset sanitize -j "$jobs" -L slow
 bash scripts/fuzz.sh  # libFuzzer on the study, posture, CSV and BVH parsers, about 60 s (fuzz/README.md)

@@ -3,7 +3,8 @@
 # to it, by the corpus's own run_case.sh. CONFIGURE_DEPENDS: a new case folder is picked up by the next build
 # without a manual re-configure. A folder without args is a half-written case: say so rather than silently
 # test nothing. Most cases take at most 2 s under ASan, and a minute means a hang, not a slow machine; a case
-# that is slow on purpose gives its own limit in `timeout_s`. A case whose folder holds `release_only` (one
+# that is slow on purpose gives its own limit in `timeout_s`, and the label `slow` too (`ctest -LE slow`, the
+# quick tier, leaves it for later). A case whose folder holds `release_only` (one
 # line: which case runs the same work under the sanitizers) is registered in every build but disabled in the
 # ASan/UBSan one (ERGOPOP_SANITIZE), where ctest lists it as "Not Run (Disabled)": the whole-shift cases that
 # repeat a work-rest search another case already runs there cost minutes of the sanitizer run each.
@@ -21,10 +22,12 @@ function(ergopop_add_case_corpus corpus)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh $<TARGET_FILE:ergopop> ${case_dir}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set(timeout 60)
+    set(labels ${corpus})
     if(EXISTS ${case_dir}/timeout_s)
       file(STRINGS ${case_dir}/timeout_s timeout LIMIT_COUNT 1)
+      list(APPEND labels slow)
     endif()
-    set_tests_properties(${corpus}.${case} PROPERTIES LABELS ${corpus} TIMEOUT ${timeout})
+    set_tests_properties(${corpus}.${case} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
     if(ERGOPOP_SANITIZE AND EXISTS ${case_dir}/release_only)
       set_tests_properties(${corpus}.${case} PROPERTIES DISABLED TRUE)
     endif()
