@@ -1,5 +1,5 @@
 #pragma once
-// The exit codes of ergopop, one convention for every command (README, "Exit codes").
+// The exit codes of ergopop, one convention for every command (docs/cli.md, "Exit codes").
 #include <csignal>
 
 namespace ergopop::app {

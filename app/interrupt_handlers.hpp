@@ -1,5 +1,5 @@
 #pragma once
-// What ergopop does on SIGINT, SIGTERM and SIGPIPE (README, "Exit codes").
+// What ergopop does on SIGINT, SIGTERM and SIGPIPE (docs/cli.md, "Exit codes").
 
 namespace ergopop::app {
 

@@ -4,7 +4,7 @@
 # harbo_2012_strength.hpp) for a workforce of 20 to 65 years, instead of the calibration to the paper's MET
 # table. The shoulder stays calibrated: no readable source gives a population shoulder-flexion strength
 # (Harbo 2012 has shoulder abduction and adduction only; Chaffin, Andersson & Martin 1999 is unconfirmed).
-# README.md, "The drilling study both ways", sets the two runs side by side.
+# docs/strength.md, "The drilling study both ways", sets the two runs side by side.
 name: drilling_published
 description: >-
   EADS fuselage drilling (Ma et al.) with Harbo 2012's published elbow-flexion strength for men aged

@@ -1,7 +1,7 @@
 #pragma once
 // The one error type for bad input: a study, posture or motion file, a built-in study name, or a command-line
 // value that the parsers or the study's checks refuse. `ergopop` exits 2 for it and 1 for any other failure
-// (I/O, resources), so the type, not the wording of a message, decides the exit code (README, "Exit codes").
+// (I/O, resources), so the type, not the wording of a message, decides the exit code (docs/cli.md).
 #include <stdexcept>
 #include <string>
 

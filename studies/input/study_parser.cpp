@@ -173,7 +173,7 @@ StrengthSpec parse_strength(const YamlInput& in, const YAML::Node& node, bool ha
   s.model = in.text(in.required(node, "model"), "strength.model");
   if (is_published_strength_model(s.model)) return parse_published_strength(in, node, s.model);
   s.action = in.text(in.required(node, "action"), "strength.action");
-  // Chaffin's (1999) equations, the paper's source, could not be confirmed (README, "Joint strength").
+  // Chaffin's (1999) equations, the paper's source, could not be confirmed (docs/models.md).
   if (s.model == "chaffin_1999")
     in.fail(
         node["model"],

@@ -1,6 +1,6 @@
 #pragma once
 // How much work and memory a study asks for, estimated from the study alone before anything is computed, so
-// that a small file cannot ask for hours or for more memory than the machine has (README, "Exit codes").
+// that a small file cannot ask for hours or for more memory than the machine has (docs/cli.md, "Exit codes").
 //
 //   N  workers (validate: cohorts × cohort_size), J reported joints, R reporting times,
 //   S  load segments over the endurance horizon (10 task durations): 1 for a held posture, 2 per work–rest

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What the binary does with its output and its signals (README.md, "Exit codes"), end to end:
+# What the binary does with its output and its signals (docs/cli.md, "Exit codes"), end to end:
 #   - a full disk (/dev/full) and a closed pipe on standard output exit 1 with a message, for every command;
 #   - SIGINT and SIGTERM during a long run stop it within a second with 130 / 143, a message, and no file;
 #   - of two runs started together for one --output, one publishes and the other is refused (exit 2);

@@ -47,7 +47,7 @@ TEST_F(ReportOptionTest, AnExistingReportIsKeptWithoutForce) {
   std::ofstream(report) << "mine";
   const CommandResult refused =
       run_ergopop("run drilling --workers 2000 --quiet --report " + report.string());
-  EXPECT_EQ(refused.exit_code, 2);  // bad input (README, "Exit codes")
+  EXPECT_EQ(refused.exit_code, 2);  // bad input (docs/cli.md, "Exit codes")
   EXPECT_EQ(refused.stdout_text, "");
   EXPECT_EQ(read_file(report), "mine");
   const CommandResult forced =

@@ -116,7 +116,7 @@ TEST(RunCommand, OutputFileIsNotOverwrittenUnlessForced) {
   const fs::path path = scratch_dir() / "result.md";
   { std::ofstream(path) << "the user's notes\n"; }
   const CommandResult refused = run_ergopop("run --workers 1000 --quiet --output " + path.string());
-  EXPECT_EQ(refused.exit_code, 2);  // bad input (README, "Exit codes")
+  EXPECT_EQ(refused.exit_code, 2);  // bad input (docs/cli.md, "Exit codes")
   EXPECT_EQ(read_file(path), "the user's notes\n");
   const CommandResult forced = run_ergopop("run --workers 1000 --quiet --force --output " + path.string());
   EXPECT_EQ(forced.exit_code, 0);

@@ -73,7 +73,7 @@ TEST(StrengthCommand, BadInputExitsTwoWithoutOutput) {
                            "strength --study pedal_hold --sex male", "strength --workers 10",
                            "strength --study /nonexistent.yaml", "strength --age nan"}) {
     const CommandResult r = run_ergopop(args);
-    EXPECT_EQ(r.exit_code, 2) << args;  // bad input (README, "Exit codes")
+    EXPECT_EQ(r.exit_code, 2) << args;  // bad input (docs/cli.md, "Exit codes")
     EXPECT_TRUE(r.stdout_text.empty()) << args;
   }
 }

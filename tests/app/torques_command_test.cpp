@@ -46,7 +46,8 @@ TEST(TorquesCommand, HeldPostureGivesTheStaticHandCalculation) {
     std::stringstream fields(row);
     for (std::string field; std::getline(fields, field, ',');) values.push_back(std::stod(field));
     ASSERT_EQ(values.size(), 1u + 2 * 28u);
-    // Hand calculation of tests/models/inverse_dynamics_test.cpp (README): shoulder 18.92 N·m, elbow 10.30.
+    // Hand calculation of tests/models/inverse_dynamics_test.cpp (docs/models.md): shoulder 18.92 N·m,
+    // elbow 10.30.
     EXPECT_NEAR(values[1 + 8], 18.92, 0.01);   // right_shoulder_flexion
     EXPECT_NEAR(values[1 + 11], 10.30, 0.01);  // right_elbow_flexion
     EXPECT_NEAR(values[1 + 16], 10.30, 0.01);  // left_elbow_flexion, mirror
@@ -88,7 +89,7 @@ TEST(TorquesCommand, MalformedMotionExitsTwoWithoutOutput) {
                                   std::string("time_s,right_elbow_flexon\n0,1\n")}) {
     const std::string clip = write_temp("ergopop_torques_bad_in.csv", text);
     const CommandResult r = run_ergopop("torques " + clip + " --output " + out);
-    EXPECT_EQ(r.exit_code, 2) << text;  // bad input (README, "Exit codes")
+    EXPECT_EQ(r.exit_code, 2) << text;  // bad input (docs/cli.md, "Exit codes")
     EXPECT_TRUE(r.stdout_text.empty());
     EXPECT_FALSE(std::filesystem::exists(out));
     std::remove(clip.c_str());

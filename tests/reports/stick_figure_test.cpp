@@ -1,7 +1,7 @@
 // The posture drawing (reports/stick_figure.hpp) against a hand calculation: in the drilling posture
-// (shoulder flexion 30°, elbow flexion 90°, README) the right upper arm points 30° forward of straight down,
-// (sin 30°, 0, −cos 30°), and the forearm 120°, (sin 120°, 0, −cos 120°), in world axes X forward, Z up;
-// segments keep their length; each load is drawn once per view.
+// (shoulder flexion 30°, elbow flexion 90°, docs/cli.md) the right upper arm points 30° forward of straight
+// down, (sin 30°, 0, −cos 30°), and the forearm 120°, (sin 120°, 0, −cos 120°), in world axes X forward, Z
+// up; segments keep their length; each load is drawn once per view.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -2,8 +2,9 @@
 // Replaces the global operator new with one that counts every allocation in g_allocations, so a test
 // can assert that a call allocates nothing (docs/architecture.md, "The per-worker loop allocates nothing").
 // Include it from exactly one file of a test program: replacement allocation functions are defined
-// here, not declared inline, as the standard requires ([replacement.functions]). Every
-// tests/<layer>/<name>_test.cpp is a program of its own, so including it there is enough.
+// here, not declared inline, as the standard requires ([replacement.functions]). A test file that includes
+// it is built as a program of its own (tests/CMakeLists.txt), not into its layer's program, so including it
+// there is enough.
 #include <atomic>
 #include <cstdlib>
 #include <new>
