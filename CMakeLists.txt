@@ -23,7 +23,7 @@ include(cmake/source_commit.cmake)
 # Layers, lowest first: a layer links only layers below it (docs/architecture.md, "Layers").
 ergopop_add_layer(distributions distributions Boost::headers Random123::headers Eigen3::Eigen)
 ergopop_add_layer(models models Eigen3::Eigen Boost::headers SUNDIALS::cvode SUNDIALS::nvecserial)
-ergopop_add_layer(engine engine ergopop::distributions TBB::tbb)
+ergopop_add_layer(engine engine Boost::headers TBB::tbb)
 ergopop_add_layer(motion motion ergopop::models ergopop::distributions)
 # The shipped BVH mapping (data/bvh_mapping.txt) compiled into the motion layer as its default.
 file(READ ${PROJECT_SOURCE_DIR}/data/bvh_mapping.txt ERGOPOP_BVH_MAPPING)

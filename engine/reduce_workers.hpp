@@ -22,6 +22,11 @@
 // Requirements: Accumulator = the type make() returns, movable, with `void merge(const Accumulator&)`
 // that treats a freshly made accumulator as the identity. Exceptions thrown by the caller's
 // functions cancel the run and propagate to the caller.
+//
+// for_each_index runs independent pieces of work that are not a reduction over workers (a column's
+// selection, a histogram chunk, a table node): each index's result goes to its own slot, so it too is the
+// same for any thread count. It is the only other door to oneTBB: nothing above engine/ includes it.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <type_traits>
@@ -113,6 +118,20 @@ std::invoke_result_t<MakeAccumulator&> reduce_workers(std::uint64_t worker_count
                          for (std::uint64_t worker = first; worker < end; ++worker)
                            per_worker(worker, accumulator);
                        });
+}
+
+// body(k) for every k in [0, count), in parallel, in the arena the caller runs in (the default one outside
+// any run). body is called concurrently: it may write only what no other index touches.
+template <class Body>
+void for_each_index(std::size_t count, const Body& body) {
+  tbb::parallel_for(std::size_t{0}, count, body);
+}
+
+// The same in a run's arena: at most options.threads threads (0: all the machine's).
+template <class Body>
+void for_each_index(std::size_t count, const RunOptions& options, const Body& body) {
+  tbb::task_arena arena = make_task_arena(options);
+  arena.execute([&] { for_each_index(count, body); });
 }
 
 }  // namespace ergopop::engine

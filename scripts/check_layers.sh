@@ -8,7 +8,8 @@
 # Project includes are written from the source root ("models/joint_table.hpp"); a quoted one that exists next
 # to the including file ("../engine/x.hpp") is resolved against that file's folder, as the compiler does.
 # Includes that name no project folder (the standard library, generated headers such as <ergopop/version.hpp>)
-# are not checked, except those of the libraries only some layers may use: yaml-cpp, fmt and nlohmann-json.
+# are not checked, except those of the libraries only some layers may use: yaml-cpp, fmt, nlohmann-json and
+# oneTBB (only engine/ runs anything in parallel).
 set -euo pipefail
 
 root=${1:-"$(dirname "$0")/.."}
@@ -19,7 +20,7 @@ cd "$root"
 declare -A allowed=(
   [distributions]=""
   [models]="distributions"
-  [engine]="distributions"
+  [engine]=""
   [motion]="models distributions"
   [studies/input]="motion models distributions"
   [studies/pipeline]="studies/input motion models engine distributions"
@@ -39,6 +40,8 @@ for layer in "${layers[@]}"; do
   allowed[tests/$layer]="${may[*]}"
 done
 allowed[tests/support]="distributions"
+# engine/ needs nothing of distributions/, but its tests draw their test data from the project's streams.
+allowed[tests/engine]+=" distributions"
 # benchmarks/ may include anything but app/.
 allowed[benchmarks]="${layers[*]/app/} tests/support"
 for layer in "${layers[@]}"; do
@@ -80,6 +83,8 @@ declare -A third_party=(
   [yaml-cpp]="studies/input tests/studies/input"
   [fmt]="reports app tests/reports tests/app"
   [nlohmann]="reports app tests/reports tests/app"
+  [tbb]="engine tests/engine"
+  [oneapi]="engine tests/engine"
 )
 
 where='see docs/architecture.md, "Layers"'

@@ -6,7 +6,7 @@ include(GoogleTest)
 set(test_layers
     "distributions=ergopop::distributions"
     "models=ergopop::models"
-    "engine=ergopop::engine"
+    "engine=ergopop::engine;ergopop::distributions"
     "motion=ergopop::motion"
     "studies/input=ergopop::studies_input;yaml-cpp"
     "studies/pipeline=ergopop::studies_pipeline"

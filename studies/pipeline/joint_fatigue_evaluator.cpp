@@ -1,11 +1,10 @@
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/reduce_workers.hpp"
 #include "models/fatigue_model_registry.hpp"
 #include "models/ma_fatigue.hpp"
 #include "models/ma_fatigue_model.hpp"
@@ -111,14 +110,14 @@ void JointFatigueEvaluator::build_table(const models::ThreeCompartmentParameters
   std::vector<TableNode> nodes(kTableLoads);
   std::vector<double> capacity(kTableLoads * times);
   // Nodes are independent (one CVODE instance each), so the table is the same for any thread count.
-  tbb::parallel_for(std::size_t{0}, kTableLoads, [&](std::size_t k) {
+  engine::for_each_index(kTableLoads, [&](std::size_t k) {
     const double f = kTableMaxLoad * static_cast<double>(k) / static_cast<double>(kTableLoads - 1);
     nodes[k] = table_node(f, std::span<double>(capacity).subspan(k * times, times));
   });
   // Split every gap whose ends exhaust in different phases, each gap on its own.
   std::vector<std::vector<TableNode>> extra(kTableLoads - 1);
   std::vector<std::vector<double>> extra_capacity(kTableLoads - 1);
-  tbb::parallel_for(std::size_t{0}, kTableLoads - 1, [&](std::size_t k) {
+  engine::for_each_index(kTableLoads - 1, [&](std::size_t k) {
     TableNode low = nodes[k];
     TableNode high = nodes[k + 1];
     std::vector<double> c(times);

@@ -1,7 +1,5 @@
 #include "studies/runs/population_run.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +10,6 @@
 #include "engine/outcome_buffer.hpp"
 #include "engine/quantile_sketch.hpp"
 #include "engine/reduce_workers.hpp"
-#include "engine/task_arena.hpp"
 #include "engine/type7_quantiles.hpp"
 #include "studies/input/reporting_times.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
@@ -118,12 +115,9 @@ OutcomeHistogram parallel_histogram(std::span<const double> values, double lower
   constexpr std::size_t kChunk = std::size_t{1} << 16;
   const std::size_t chunks = (values.size() + kChunk - 1) / kChunk;
   std::vector<OutcomeHistogram> parts(chunks);
-  tbb::task_arena arena = engine::make_task_arena(options);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-      const std::size_t first = c * kChunk;
-      parts[c] = count(values.subspan(first, std::min(kChunk, values.size() - first)));
-    });
+  engine::for_each_index(chunks, options, [&](std::size_t c) {
+    const std::size_t first = c * kChunk;
+    parts[c] = count(values.subspan(first, std::min(kChunk, values.size() - first)));
   });
   OutcomeHistogram total = histogram_of(std::span<const double>(), lower, upper, kHistogramBins);
   for (const OutcomeHistogram& part : parts) {
@@ -306,12 +300,9 @@ class PopulationRun {
     std::vector<std::optional<engine::Type7Selection>> selections;
     if (!exact_ || workers_ == 0) return selections;
     selections.resize(columns() * evaluator_.joint_count());
-    tbb::task_arena arena = engine::make_task_arena(options_);
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, selections.size(), [&](std::size_t k) {
-        const std::size_t j = k / columns();
-        selections[k] = select_column(j, k % columns(), total.joints[j]);
-      });
+    engine::for_each_index(selections.size(), options_, [&](std::size_t k) {
+      const std::size_t j = k / columns();
+      selections[k] = select_column(j, k % columns(), total.joints[j]);
     });
     return selections;
   }

@@ -1,7 +1,5 @@
 #include "studies/runs/shift_run.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,7 +11,6 @@
 #include "engine/outcome_buffer.hpp"
 #include "engine/quantile_sketch.hpp"
 #include "engine/reduce_workers.hpp"
-#include "engine/task_arena.hpp"
 #include "engine/type7_quantiles.hpp"
 #include "studies/input/reporting_times.hpp"
 #include "studies/pipeline/phase_fatigue.hpp"
@@ -173,16 +170,13 @@ class ShiftRun {
   [[nodiscard]] std::vector<PercentileValues> select_exact() const {
     const std::size_t columns = times_.size() + 2;
     std::vector<PercentileValues> out(columns * evaluator_.joint_count());
-    tbb::task_arena arena = engine::make_task_arena(options_);
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, out.size(), [&](std::size_t k) {
-        const StoredShift& s = stored_[k / columns];
-        const std::size_t c = k % columns;
-        std::span<const double> values = c == 0   ? s.endurance.values()
-                                         : c == 1 ? s.cycle.values()
-                                                  : s.capacity.values().subspan((c - 2) * workers_, workers_);
-        out[k] = engine::Type7Selection(values, 0, workers_, false, engine::SelectOrder::value).percentiles();
-      });
+    engine::for_each_index(out.size(), options_, [&](std::size_t k) {
+      const StoredShift& s = stored_[k / columns];
+      const std::size_t c = k % columns;
+      std::span<const double> values = c == 0   ? s.endurance.values()
+                                       : c == 1 ? s.cycle.values()
+                                                : s.capacity.values().subspan((c - 2) * workers_, workers_);
+      out[k] = engine::Type7Selection(values, 0, workers_, false, engine::SelectOrder::value).percentiles();
     });
     return out;
   }

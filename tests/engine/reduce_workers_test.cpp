@@ -1,11 +1,15 @@
 // reduce_workers / reduce_blocks: floating results are bitwise identical for 1, 2 and 3 threads and
 // for any assignment of blocks to threads, and equal a serial fold of the same blocks in order
-// (a second algorithm written out here).
+// (a second algorithm written out here). for_each_index: every index once, within the run's thread bound.
 #include "engine/reduce_workers.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <mutex>
+#include <set>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -169,6 +173,36 @@ TEST(ReduceWorkers, RejectsBadOptionsAndPropagatesErrors) {
                      if (worker == 54'321) throw std::runtime_error("worker 54321 failed");
                    }),
                std::runtime_error);
+}
+
+// Each slot written once with its own index's value (the sum of the indices is the hand count n(n − 1)/2).
+TEST(ForEachIndex, CallsEveryIndexOnce) {
+  constexpr std::size_t kCount = 100'000;
+  for (unsigned threads : {1U, 2U}) {
+    RunOptions options;
+    options.threads = threads;
+    std::vector<std::atomic<int>> calls(kCount);
+    std::atomic<std::uint64_t> index_sum{0};
+    for_each_index(kCount, options, [&](std::size_t k) {
+      ++calls[k];
+      index_sum += k;
+    });
+    for (std::size_t k = 0; k < kCount; ++k) ASSERT_EQ(calls[k].load(), 1) << "index " << k;
+    EXPECT_EQ(index_sum.load(), std::uint64_t{kCount} * (kCount - 1) / 2) << threads << " thread(s)";
+  }
+}
+
+// `--threads 1` bounds every parallel step: all the calls then run on one thread.
+TEST(ForEachIndex, OneThreadRunsEveryCallOnOneThread) {
+  RunOptions options;
+  options.threads = 1;
+  std::mutex mutex;
+  std::set<std::thread::id> seen;
+  for_each_index(10'000, options, [&](std::size_t) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    seen.insert(std::this_thread::get_id());
+  });
+  EXPECT_EQ(seen.size(), 1U);
 }
 
 }  // namespace
