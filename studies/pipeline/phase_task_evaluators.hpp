@@ -1,9 +1,9 @@
 #pragma once
 // What a population over a task of phases is evaluated with, built once per study and shared by every run
-// of it (a work–rest search runs many): the task model (studies/pipeline/phase_task_model.hpp), the
-// reporting times, both per-joint kernels (Ma's, studies/pipeline/phase_fatigue.hpp, and the 3CC's,
-// studies/pipeline/phase_compartment_fatigue.hpp) and the PopulationEvaluator that picks one per joint.
-// The members refer to one another: not copyable nor movable.
+// of it (a work–rest search extends it by each rest it tries): the task model
+// (studies/pipeline/phase_task_model.hpp), the reporting times, both per-joint kernels (Ma's,
+// studies/pipeline/phase_fatigue.hpp, and the 3CC's, studies/pipeline/phase_compartment_fatigue.hpp) and the
+// PopulationEvaluator that picks one per joint. The members refer to one another: not copyable nor movable.
 #include <vector>
 
 #include "studies/input/reporting_times.hpp"
@@ -23,6 +23,14 @@ struct PhaseTaskEvaluators {
         times(reporting_times(study.task)),
         ma(study, model, times),
         compartment(study, model, times),
+        population(ma, compartment) {}
+  // The same for `rested`, the study of `prepared` with a rest of rest_s > 0 appended to its cycle
+  // (studies/runs/work_rest_search.hpp): the task model extends prepared's instead of being rebuilt.
+  PhaseTaskEvaluators(const Study& rested, const PhaseTaskModel& prepared, double rest_s)
+      : model(prepared, rested, rest_s),
+        times(reporting_times(rested.task)),
+        ma(rested, model, times),
+        compartment(rested, model, times),
         population(ma, compartment) {}
   PhaseTaskEvaluators(const PhaseTaskEvaluators&) = delete;
   PhaseTaskEvaluators& operator=(const PhaseTaskEvaluators&) = delete;

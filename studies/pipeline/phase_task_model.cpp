@@ -62,21 +62,14 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     return k;
   };
   coefficients_.resize(joints.size());
-  const auto add_step = [&](double duration_s) {
-    start_s_.push_back(cycle_s_);
-    duration_s_.push_back(duration_s);
-    cycle_s_ += duration_s;
-  };
   for (const TaskPhase& phase : study.task.phases) {
+    if (phase.kind == TaskPhase::Kind::rest) {
+      add_rest(phase.duration_s);
+      continue;
+    }
     CycleSegment segment;
     segment.first_step = duration_s_.size();
-    segment.rest = phase.kind == TaskPhase::Kind::rest;
-    if (phase.kind == TaskPhase::Kind::rest) {
-      add_step(phase.duration_s);
-      for (auto& per_joint : coefficients_) per_joint.push_back({});
-      for (auto& table : step_strength_)
-        if (table) table->add_rest();
-    } else if (phase.kind == TaskPhase::Kind::hold) {
+    if (phase.kind == TaskPhase::Kind::hold) {
       const models::StaticTorqueBasis basis(phase.state.q(), phase.state.loads, study.task.support);
       const models::JointVector a = models::anatomical_torque(basis.gravity_per_m_kg());
       const models::JointVector b = models::anatomical_torque(basis.force_per_m());
@@ -126,6 +119,41 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     reference_peak_nm_.push_back(peak);
   }
   strengths_ = std::make_unique<StaticTaskModel>(study, reference_peak_nm_);
+}
+
+PhaseTaskModel::PhaseTaskModel(const PhaseTaskModel& prepared, const Study& rested, double rest_s)
+    : duration_s_(prepared.duration_s_),
+      start_s_(prepared.start_s_),
+      segments_(prepared.segments_),
+      coefficients_(prepared.coefficients_),
+      step_strength_(prepared.step_strength_),
+      recovers_(prepared.recovers_),
+      recovery_rate_per_min_(prepared.recovery_rate_per_min_),
+      reference_peak_nm_(prepared.reference_peak_nm_),
+      cycle_s_(prepared.cycle_s_) {
+  // As the study's constructor would go on: the rest step, then the cycle's end; a rest adds nothing to the
+  // reference peaks (its coefficients are zero), so the strengths are calibrated to the same torques.
+  start_s_.pop_back();
+  add_rest(rest_s);
+  start_s_.push_back(cycle_s_);
+  split_unloaded_steps();
+  strengths_ = std::make_unique<StaticTaskModel>(rested, reference_peak_nm_);
+}
+
+void PhaseTaskModel::add_step(double duration_s) {
+  start_s_.push_back(cycle_s_);
+  duration_s_.push_back(duration_s);
+  cycle_s_ += duration_s;
+}
+
+// A rest phase: one step without load, a rest segment of its own.
+void PhaseTaskModel::add_rest(double duration_s) {
+  const std::size_t step = duration_s_.size();
+  add_step(duration_s);
+  for (auto& per_joint : coefficients_) per_joint.push_back({});
+  for (auto& table : step_strength_)
+    if (table) table->add_rest();
+  segments_.push_back({true, step, step + 1});
 }
 
 // A work step whose coefficients are all zero at a joint loads nothing there (f = 0 for every worker): the

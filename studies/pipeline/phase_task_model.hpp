@@ -49,6 +49,10 @@ struct CycleSegment {
 class PhaseTaskModel {
  public:
   explicit PhaseTaskModel(const Study& study);
+  // `prepared`'s cycle with a rest of rest_s > 0 appended: bitwise the model PhaseTaskModel(rested) builds,
+  // where `rested` is the study of `prepared` with that rest appended to its phases
+  // (studies/runs/work_rest_search.hpp, with_rest_per_cycle), without recomputing any step's torque basis.
+  PhaseTaskModel(const PhaseTaskModel& prepared, const Study& rested, double rest_s);
 
   [[nodiscard]] const StaticTaskModel& strengths() const { return *strengths_; }
   [[nodiscard]] std::size_t joint_count() const { return coefficients_.size(); }
@@ -91,6 +95,8 @@ class PhaseTaskModel {
   std::vector<double> recovery_rate_per_min_;
   std::vector<double> reference_peak_nm_;
   double cycle_s_ = 0.0;
+  void add_step(double duration_s);
+  void add_rest(double duration_s);
   void split_unloaded_steps();
   [[nodiscard]] std::vector<CycleSegment> split_unloaded_steps(std::size_t j) const;
   std::vector<std::vector<CycleSegment>> joint_segments_;

@@ -24,8 +24,7 @@ ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator&
                                   std::uint64_t workers, const engine::RunOptions& options,
                                   std::uint64_t exact_value_limit = kShiftExactValueLimit);
 
-// The whole run of a study with task.phases: the task model, the evaluator and the population (the
-// work–rest search, studies/runs/work_rest_search.hpp, calls it once per rest it tries).
+// The whole run of a study with task.phases: the task model, the evaluator and the population.
 ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options);
 
 }  // namespace ergopop::studies

@@ -43,7 +43,7 @@ struct WorkRestAnswer {
   double cycles_per_hour = 0.0;  // 3600 / (cycle + rest)
   double max_rest_s = 0.0;       // the largest rest tried
   double share_meeting = 0.0;    // at rest_s (or at max_rest_s when not found)
-  std::uint64_t runs = 0;        // population runs made
+  std::uint64_t runs = 0;        // rests tried, none included (studies/runs/work_rest_search.hpp)
 };
 
 struct ShiftSummary {

@@ -1,10 +1,13 @@
 #include "studies/runs/work_rest_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
-#include "studies/runs/shift_run.hpp"
+#include "engine/reduce_workers.hpp"
+#include "studies/pipeline/worker_sampler.hpp"
 
 namespace ergopop::studies {
 
@@ -14,6 +17,47 @@ namespace {
 constexpr double kMaxRestCycles = 8.0;
 constexpr double kMinTolerance_s = 0.1;
 constexpr double kRelativeTolerance = 0.005;
+
+struct MeetingCount {
+  std::uint64_t workers = 0;
+  void merge(const MeetingCount& other) { workers += other.workers; }
+};
+
+// How many of the first `workers` workers meet study's target under `task`: at every joint not exhausted
+// within the task and at least strength_fraction of the strength at its end, the test and the draws of
+// studies/runs/shift_run.cpp (eight workers at a time through the task's kernels), nothing else kept.
+std::uint64_t count_meeting(const Study& study, const PhaseTaskEvaluators& task, std::uint64_t workers,
+                            const engine::RunOptions& options) {
+  const WorkerSampler sampler(study, task.population.model());
+  const double target_fraction = study.task.work_rest_target->strength_fraction;
+  const double duration_s = task.ma.duration_s();
+  const std::size_t time_count = task.times.size();
+  const std::size_t joint_count = task.population.joint_count();
+  const MeetingCount total = engine::reduce_blocks(
+      workers, options, [] { return MeetingCount{}; },
+      [&](std::uint64_t first, std::uint64_t end, MeetingCount& count) {
+        // The block's scratch, allocated before its loop.
+        std::vector<CycleProbe> probes(kWorkerBatch * task.ma.probe_count());
+        std::vector<double> capacity(kWorkerBatch * time_count);
+        std::array<ShiftOutcome, kWorkerBatch> outcomes;
+        WorkerBatch batch;
+        for (std::uint64_t batch_first = first; batch_first < end; batch_first += kWorkerBatch) {
+          sampler.draw_batch(batch_first, batch);
+          const std::size_t lanes = std::min<std::uint64_t>(end - batch_first, kWorkerBatch);
+          std::array<bool, kWorkerBatch> meets;
+          meets.fill(true);
+          for (std::size_t j = 0; j < joint_count; ++j) {
+            task.population.evaluate_shift_batch(j, batch, lanes, probes, capacity, outcomes);
+            for (std::size_t l = 0; l < lanes; ++l)
+              meets[l] = meets[l] && outcomes[l].endurance_s >= duration_s &&
+                         capacity[l * time_count + time_count - 1] >= target_fraction;
+          }
+          for (std::size_t l = 0; l < lanes; ++l) count.workers += meets[l] ? 1U : 0U;
+        }
+      });
+  return total.workers;
+}
+
 }  // namespace
 
 Study with_rest_per_cycle(const Study& study, double rest_s) {
@@ -34,20 +78,25 @@ Study with_rest_per_cycle(const Study& study, double rest_s) {
   return out;
 }
 
-WorkRestAnswer search_work_rest(const Study& study, std::uint64_t workers,
-                                const engine::RunOptions& options) {
+WorkRestAnswer search_work_rest(const Study& study, const PhaseTaskEvaluators& task, std::uint64_t workers,
+                                std::uint64_t meeting_without_rest, const engine::RunOptions& options) {
   if (!study.task.work_rest_target) throw std::invalid_argument("search_work_rest: the study has no target");
   const WorkRestTarget& target = *study.task.work_rest_target;
   WorkRestAnswer answer;
   answer.population_share = target.population_share;
   answer.strength_fraction = target.strength_fraction;
+  const auto share_of = [workers](std::uint64_t meeting) {
+    return workers == 0 ? 0.0 : static_cast<double>(meeting) / static_cast<double>(workers);
+  };
   const auto share_at = [&](double rest_s) {
     ++answer.runs;
-    const ShiftSummary s = run_shift_study(with_rest_per_cycle(study, rest_s), workers, options);
-    return workers == 0 ? 0.0 : static_cast<double>(s.meeting_target) / static_cast<double>(workers);
+    const Study rested = with_rest_per_cycle(study, rest_s);
+    const PhaseTaskEvaluators rested_task(rested, task.model, rest_s);
+    return share_of(count_meeting(rested, rested_task, workers, options));
   };
+  ++answer.runs;  // the run without added rest, made by the caller
   const double cycle_s = study.task.cycle_s;
-  const double share_without = share_at(0.0);
+  const double share_without = share_of(meeting_without_rest);
   if (share_without >= target.population_share) {
     answer.found = true;
     answer.needs_no_rest = true;
@@ -81,6 +130,13 @@ WorkRestAnswer search_work_rest(const Study& study, std::uint64_t workers,
   answer.share_meeting = share_high;
   answer.cycles_per_hour = 3600.0 / (cycle_s + high);
   return answer;
+}
+
+WorkRestAnswer search_work_rest(const Study& study, std::uint64_t workers,
+                                const engine::RunOptions& options) {
+  if (!study.task.work_rest_target) throw std::invalid_argument("search_work_rest: the study has no target");
+  const PhaseTaskEvaluators task(study);
+  return search_work_rest(study, task, workers, count_meeting(study, task, workers, options), options);
 }
 
 }  // namespace ergopop::studies

@@ -2,13 +2,23 @@
 // The work–rest answer of a task of phases (task.work_rest_target): the smallest rest appended to every
 // cycle such that at least population_share of the workers are not exhausted and keep at least
 // strength_fraction of their strength at every reported joint at the end of the task; equivalently, for a
-// shift, the largest number of cycles per hour. More rest per cycle can only raise every worker's capacity
-// at the end (recovery, and fewer cycles in a shift), so the share meeting the target is monotone in the
-// rest and bisection over population runs of the same seed (the same workers each time) finds it.
+// shift, the largest number of cycles per hour. More rest per cycle raises the capacity at the end
+// (recovery, and fewer cycles in a shift), so the share meeting the target grows with the rest and
+// bisection over the same workers (the same seed) finds it.
+//
+// The search reuses the prepared task: each rest it tries extends the study's task model by that rest
+// (PhaseTaskModel's rested constructor: no torque basis is recomputed), it takes the share without added
+// rest from the run run_study has made, and at each rest it evaluates only whether each worker meets the
+// target (the task's kernels, eight workers at a time, as studies/runs/shift_run.cpp counts
+// meeting_target), with nothing stored, selected or summarised. Every worker is evaluated at every rest
+// tried: a worker's own outcome is not monotone in the rest (the shift's end cuts the last cycle at another
+// offset for each rest, in its work or in its rest), so no worker's answer can be carried from one rest to
+// the next without changing the shares the bisection follows.
 #include <cstdint>
 
 #include "engine/run_options.hpp"
 #include "studies/input/study.hpp"
+#include "studies/pipeline/phase_task_evaluators.hpp"
 #include "studies/runs/shift_summary.hpp"
 
 namespace ergopop::studies {
@@ -17,8 +27,16 @@ namespace ergopop::studies {
 // number of cycles keeps its count.
 Study with_rest_per_cycle(const Study& study, double rest_s);
 
-// The answer for study.task.work_rest_target (which must be set), over `workers` workers. The bracket is
-// narrowed to max(0.1 s, 0.5 % of the cycle); no rest above 8 cycles' length is tried.
+// The answer for study.task.work_rest_target (which must be set) over `workers` workers, from the prepared
+// `task` (PhaseTaskEvaluators(study)) and the count of them meeting the target without added rest
+// (ShiftSummary::meeting_target of the run over `task`). The bracket is narrowed to max(0.1 s, 0.5 % of the
+// cycle); no rest above 8 cycles' length is tried. WorkRestAnswer::runs counts the rests tried, the one
+// without added rest included.
+WorkRestAnswer search_work_rest(const Study& study, const PhaseTaskEvaluators& task, std::uint64_t workers,
+                                std::uint64_t meeting_without_rest, const engine::RunOptions& options);
+
+// The same from the study alone, over `workers` workers (the task prepared and evaluated without added rest
+// here).
 WorkRestAnswer search_work_rest(const Study& study, std::uint64_t workers, const engine::RunOptions& options);
 
 }  // namespace ergopop::studies
