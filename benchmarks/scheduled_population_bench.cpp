@@ -38,7 +38,7 @@ BENCHMARK(BM_DrillingWorkRestPopulation)
 
 // The same route streaming (per joint the endurance, reduction and per-time capacity sketches of
 // studies/runs/population_run.hpp), forced at 10⁶ workers by an exact limit of 0 stored values, against the
-// exact route at the same workers: what the sketches cost beyond kLoadHistoryExactValueLimit.
+// exact route at the same workers: what the sketches cost beyond kExactValueLimit.
 void BM_DrillingWorkRestPopulationStreaming(benchmark::State& state) {
   const ergopop::studies::Study study = ergopop::studies::resolve_study("drilling_work_rest");
   const ergopop::studies::StaticTaskModel model(study);
@@ -46,7 +46,7 @@ void BM_DrillingWorkRestPopulationStreaming(benchmark::State& state) {
   const ergopop::studies::PopulationEvaluator evaluator(model, evaluators);
   const auto workers = static_cast<std::uint64_t>(state.range(0));
   const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(1));
-  const std::uint64_t exact_values = state.range(2) != 0 ? 0 : ergopop::studies::kLoadHistoryExactValueLimit;
+  const std::uint64_t exact_values = state.range(2) != 0 ? 0 : ergopop::studies::kExactValueLimit;
   for (auto _ : state) {
     ergopop::studies::PopulationSummary summary =
         ergopop::studies::run_population(study, evaluator, workers, options, false, exact_values);

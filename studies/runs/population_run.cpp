@@ -35,7 +35,7 @@ struct JointSketches {
   engine::QuantileSketch sustained_rate;
 };
 
-// Per joint, the sketches used beyond kLoadHistoryExactValueLimit (load history): the endurance of every
+// Per joint, the sketches used beyond kExactValueLimit (load history): the endurance of every
 // worker (∞ included), the reduction 1 − HS(T)/HS_max of the sustaining workers, and HS(t)/HS_max at each
 // reporting time with the exhausted as kExhaustedCapacity (studies/runs/capacity_sketch.hpp).
 struct HistorySketches {
@@ -445,8 +445,8 @@ class PopulationRun {
 bool population_run_is_exact(OutcomeForm form, std::uint64_t workers, std::size_t joints,
                              std::size_t reporting_times, std::uint64_t load_history_exact_values) {
   if (form == OutcomeForm::decay_rate) return workers <= kExactQuantileWorkerLimit;
-  const std::uint64_t per_worker = joints * (reporting_times + 1);  // endurance and capacities
-  return workers <= load_history_exact_values / std::max<std::uint64_t>(per_worker, 1);
+  // The endurance and the capacity at each reporting time.
+  return stored_values_fit(workers, joints * (reporting_times + 1), load_history_exact_values);
 }
 
 PopulationSummary run_population(const Study& study, const PopulationEvaluator& evaluator,

@@ -5,7 +5,7 @@
 // per worker), and aggregates in three steps:
 //   accumulate  in parallel blocks of workers (engine/reduce_workers.hpp): per joint a JointTally
 //               (studies/runs/joint_tally.hpp) and every worker's outcome stored at the worker's own index
-//               (or, beyond kExactQuantileWorkerLimit closed-form workers or kLoadHistoryExactValueLimit
+//               (or, beyond kExactQuantileWorkerLimit closed-form workers or kExactValueLimit
 //               load-history values, streaming sketches merged in block order, so that memory no longer
 //               grows with the number of workers);
 //   select      the order statistics of every reported percentile, all joints and columns in parallel
@@ -28,18 +28,27 @@ namespace ergopop::studies {
 // (engine/quantile_sketch.hpp) rather than from every stored outcome (2 doubles per joint and worker).
 inline constexpr std::uint64_t kExactQuantileWorkerLimit = 20'000'000;
 
-// Load-history outcomes stored for exact quantiles (workers × joints × (reporting times + 1) doubles, 400 MB,
-// the shift route's kShiftExactValueLimit): beyond them, per joint, a sketch of the endurance, of the
-// sustaining workers' reduction and of the capacity at each reporting time. drilling_work_rest (2 joints,
-// 7 reporting times) stays exact up to 3 125 000 workers; every shipped and golden load-history case is far
-// below it.
-inline constexpr std::uint64_t kLoadHistoryExactValueLimit = 50'000'000;
+// Stored outcomes up to which the quantiles of a load history or of a task of phases are exact (doubles,
+// 400 MB): workers × joints × the values each worker stores per joint (a load history its endurance and its
+// capacity at each reporting time; a task of phases also its cycle of exhaustion,
+// studies/runs/shift_run.hpp). Beyond, per joint, a sketch of each of those columns. drilling_work_rest (2
+// joints, 7 reporting times) stays exact up to 3 125 000 workers; every shipped and golden case is far below
+// it.
+inline constexpr std::uint64_t kExactValueLimit = 50'000'000;
+
+// The one exact-or-sketch rule of the stored routes: `workers` workers of `values_per_worker` stored values
+// each fit under `exact_value_limit`.
+[[nodiscard]] constexpr bool stored_values_fit(std::uint64_t workers, std::uint64_t values_per_worker,
+                                               std::uint64_t exact_value_limit) {
+  return workers <= exact_value_limit / (values_per_worker > 0 ? values_per_worker : 1);
+}
 
 // Whether a run keeps every worker's outcome (exact quantiles, figure histograms) rather than sketches;
-// `form` decay_rate or sampled_capacity (a task of phases has its own limit, studies/runs/shift_run.hpp).
-[[nodiscard]] bool population_run_is_exact(
-    OutcomeForm form, std::uint64_t workers, std::size_t joints, std::size_t reporting_times,
-    std::uint64_t load_history_exact_values = kLoadHistoryExactValueLimit);
+// `form` decay_rate or sampled_capacity (a task of phases applies stored_values_fit to its own columns,
+// studies/runs/shift_run.hpp).
+[[nodiscard]] bool population_run_is_exact(OutcomeForm form, std::uint64_t workers, std::size_t joints,
+                                           std::size_t reporting_times,
+                                           std::uint64_t load_history_exact_values = kExactValueLimit);
 
 // `figure_histograms`: also fill JointPopulation's histograms (exact mode only; see run_study.hpp).
 // `load_history_exact_values`: the stored values beyond which a load history streams (tests lower it to
@@ -47,7 +56,7 @@ inline constexpr std::uint64_t kLoadHistoryExactValueLimit = 50'000'000;
 PopulationSummary run_population(const Study& study, const PopulationEvaluator& evaluator,
                                  std::uint64_t workers, const engine::RunOptions& options,
                                  bool figure_histograms = false,
-                                 std::uint64_t load_history_exact_values = kLoadHistoryExactValueLimit);
+                                 std::uint64_t load_history_exact_values = kExactValueLimit);
 
 // The same with the evaluator the study calls for: the closed form for a held posture under the Ma model,
 // else the load histories of make_joint_fatigue_evaluators (studies/pipeline/joint_fatigue_evaluator.hpp).

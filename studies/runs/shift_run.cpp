@@ -89,8 +89,8 @@ class ShiftRun {
         seed_(study.seed),
         target_fraction_(study.task.work_rest_target ? study.task.work_rest_target->strength_fraction : 0.0),
         times_(reporting_times(study.task)) {
-    const std::uint64_t per_worker = evaluator.joint_count() * (times_.size() + 2);
-    exact_ = workers <= exact_value_limit / std::max<std::uint64_t>(per_worker, 1);
+    // The endurance, the cycle of exhaustion and the capacity at each reporting time.
+    exact_ = stored_values_fit(workers, evaluator.joint_count() * (times_.size() + 2), exact_value_limit);
     if (exact_)
       for (std::size_t j = 0; j < evaluator.joint_count(); ++j) stored_.emplace_back(workers, times_.size());
   }

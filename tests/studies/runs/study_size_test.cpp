@@ -46,7 +46,7 @@ TEST(StudySize, WorkRestByHand) {
 
 TEST(StudySize, WorkRestBeyondTheExactLimitStreamsInMemoryIndependentOfTheWorkers) {
   // drilling_work_rest with the estimate's R = 8: exact while N × 2 × 9 ≤ 5·10⁷
-  // (kLoadHistoryExactValueLimit), N ≤ 2 777 777; beyond, Q = R + 2 = 10 sketches per joint in 2·64 + 1
+  // (kExactValueLimit), N ≤ 2 777 777; beyond, Q = R + 2 = 10 sketches per joint in 2·64 + 1
   // accumulators of 4.5 × 8192 doubles each (study_size.hpp), whatever N: 12 500 001 workers (the first the
   // old store limit of 2·10⁸ values, 2 × 8 per worker, refused) and 10× that need the same, and neither is
   // refused.
