@@ -1,7 +1,8 @@
 #pragma once
-// How the population run evaluates one worker at each reported joint of a study: the one seam where a kind
-// of task plugs into the population driver (studies/runs/population_run.hpp), which samples the workers,
-// hands them here and aggregates what comes back. Two outcome forms:
+// How the population runs evaluate one worker at each reported joint of a study: the seam where a kind of
+// task plugs into a population driver, which samples the workers, hands them here and aggregates what comes
+// back (studies/runs/population_run.hpp for the first two forms, studies/runs/shift_run.hpp for phases).
+// Three outcome forms:
 //
 //   closed form (OutcomeForm::decay_rate) — the posture held without pause under the Ma model, the paper's
 //       case: an outcome is the endurance MET and the decay rate f/m, HS(t)/HS_max = exp(−rate·t)
@@ -21,7 +22,7 @@
 //       (kExhaustedCapacity once exhausted); the run (studies/runs/shift_run.hpp) streams them into a
 //       ShiftSummary. studies/pipeline/phase_task_evaluators.hpp builds the set once per study.
 //
-// A new kind of task is a new evaluator here, never a new run.
+// The two held forms share one driver; phases have their own (studies/runs/shift_run.hpp).
 #include <cmath>
 #include <cstddef>
 #include <limits>

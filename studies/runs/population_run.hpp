@@ -1,8 +1,9 @@
 #pragma once
-// The Monte Carlo population, the one driver for every kind of task: it samples every worker
-// (studies/pipeline/worker_sampler.hpp), hands it to the study's PopulationEvaluator
-// (studies/pipeline/population_evaluator.hpp: the Ma closed form eight workers at a time, or a load history
-// per worker), and aggregates in three steps:
+// The Monte Carlo population of a held posture (a task of phases has its own driver,
+// studies/runs/shift_run.hpp, sharing the JointTally, the capacity sketch and the exact-or-sketch rule
+// below): it samples every worker (studies/pipeline/worker_sampler.hpp), hands it to the study's
+// PopulationEvaluator (studies/pipeline/population_evaluator.hpp: the Ma closed form eight workers at a time,
+// or a load history per worker), and aggregates in three steps:
 //   accumulate  in parallel blocks of workers (engine/reduce_workers.hpp): per joint a JointTally
 //               (studies/runs/joint_tally.hpp) and every worker's outcome stored at the worker's own index
 //               (or, beyond kExactQuantileWorkerLimit closed-form workers or kExactValueLimit
