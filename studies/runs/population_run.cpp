@@ -1,7 +1,5 @@
 #include "studies/runs/population_run.hpp"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +10,6 @@
 #include "engine/outcome_buffer.hpp"
 #include "engine/quantile_sketch.hpp"
 #include "engine/reduce_workers.hpp"
-#include "engine/task_arena.hpp"
 #include "engine/type7_quantiles.hpp"
 #include "studies/input/reporting_times.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
@@ -38,7 +35,7 @@ struct JointSketches {
   engine::QuantileSketch sustained_rate;
 };
 
-// Per joint, the sketches used beyond kLoadHistoryExactValueLimit (load history): the endurance of every
+// Per joint, the sketches used beyond kExactValueLimit (load history): the endurance of every
 // worker (∞ included), the reduction 1 − HS(T)/HS_max of the sustaining workers, and HS(t)/HS_max at each
 // reporting time with the exhausted as kExhaustedCapacity (studies/runs/capacity_sketch.hpp).
 struct HistorySketches {
@@ -118,12 +115,9 @@ OutcomeHistogram parallel_histogram(std::span<const double> values, double lower
   constexpr std::size_t kChunk = std::size_t{1} << 16;
   const std::size_t chunks = (values.size() + kChunk - 1) / kChunk;
   std::vector<OutcomeHistogram> parts(chunks);
-  tbb::task_arena arena = engine::make_task_arena(options);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-      const std::size_t first = c * kChunk;
-      parts[c] = count(values.subspan(first, std::min(kChunk, values.size() - first)));
-    });
+  engine::for_each_index(chunks, options, [&](std::size_t c) {
+    const std::size_t first = c * kChunk;
+    parts[c] = count(values.subspan(first, std::min(kChunk, values.size() - first)));
   });
   OutcomeHistogram total = histogram_of(std::span<const double>(), lower, upper, kHistogramBins);
   for (const OutcomeHistogram& part : parts) {
@@ -306,12 +300,9 @@ class PopulationRun {
     std::vector<std::optional<engine::Type7Selection>> selections;
     if (!exact_ || workers_ == 0) return selections;
     selections.resize(columns() * evaluator_.joint_count());
-    tbb::task_arena arena = engine::make_task_arena(options_);
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, selections.size(), [&](std::size_t k) {
-        const std::size_t j = k / columns();
-        selections[k] = select_column(j, k % columns(), total.joints[j]);
-      });
+    engine::for_each_index(selections.size(), options_, [&](std::size_t k) {
+      const std::size_t j = k / columns();
+      selections[k] = select_column(j, k % columns(), total.joints[j]);
     });
     return selections;
   }
@@ -454,8 +445,8 @@ class PopulationRun {
 bool population_run_is_exact(OutcomeForm form, std::uint64_t workers, std::size_t joints,
                              std::size_t reporting_times, std::uint64_t load_history_exact_values) {
   if (form == OutcomeForm::decay_rate) return workers <= kExactQuantileWorkerLimit;
-  const std::uint64_t per_worker = joints * (reporting_times + 1);  // endurance and capacities
-  return workers <= load_history_exact_values / std::max<std::uint64_t>(per_worker, 1);
+  // The endurance and the capacity at each reporting time.
+  return stored_values_fit(workers, joints * (reporting_times + 1), load_history_exact_values);
 }
 
 PopulationSummary run_population(const Study& study, const PopulationEvaluator& evaluator,
