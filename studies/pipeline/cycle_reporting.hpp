@@ -3,9 +3,8 @@
 // reporting time falls (its cycle and its offset within the cycle, the distinct offsets being the probes the
 // cycle pass maps the capacity to), the shift's whole and cut cycles, and, once a kernel has the cycle's
 // affine map and critical start capacity (models/cyclic_capacity.hpp), the outcome: the first exhausted
-// cycle in closed form, the exact time within it, the capacity at every reporting time. Shared by the Ma
-// kernel (studies/pipeline/phase_fatigue.hpp) and the three-compartment one
-// (studies/pipeline/phase_compartment_fatigue.hpp), which differ only in their step maps.
+// cycle in closed form, the exact time within it, the capacity at every reporting time. The base of the
+// cycle kernel (studies/pipeline/phase_kernel.hpp), whatever its step law.
 //
 // Exhausted means the first time the capacity falls to the relative load being held; a worker's capacity
 // after that is not reported (the model stops being valid there): capacity_out holds kExhaustedCapacity for

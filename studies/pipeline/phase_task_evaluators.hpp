@@ -1,9 +1,9 @@
 #pragma once
 // What a population over a task of phases is evaluated with, built once per study and shared by every run
 // of it (a work–rest search runs many): the task model (studies/pipeline/phase_task_model.hpp), the
-// reporting times, both per-joint kernels (Ma's, studies/pipeline/phase_fatigue.hpp, and the 3CC's,
-// studies/pipeline/phase_compartment_fatigue.hpp) and the PopulationEvaluator that picks one per joint.
-// The members refer to one another: not copyable nor movable.
+// reporting times, the cycle kernel under both step laws (Ma's, studies/pipeline/phase_fatigue.hpp, and the
+// 3CC's, studies/pipeline/phase_compartment_fatigue.hpp) and the PopulationEvaluator that picks one per
+// joint. The members refer to one another: not copyable nor movable.
 #include <vector>
 
 #include "studies/input/reporting_times.hpp"

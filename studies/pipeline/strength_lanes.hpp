@@ -1,10 +1,10 @@
 #pragma once
-// The strength policies the kernels of a task of phases are templated over
-// (studies/pipeline/phase_fatigue.hpp for Ma, studies/pipeline/phase_compartment_fatigue.hpp for the 3CC):
+// The strength policies the cycle kernel of a task of phases is templated over
+// (studies/pipeline/phase_kernel.hpp, whatever its step law):
 // the relative load f = |τ|/S of a worker at a step, with one strength per worker (calibrated, harbo_2012,
 // harbo_2012_angle folded into the terms: f = |τ|·(1/S)), or for anderson_2007 the worker's strength Sₖ at
 // that step's angle and rate (studies/pipeline/phase_step_strength.hpp, f = ∞ where Sₖ ≤ 0). Shared so that
-// both kernels read a worker's strength the same way and the single-strength route keeps its arithmetic.
+// every law reads a worker's strength the same way and the single-strength route keeps its arithmetic.
 //
 // `Strength` (one worker): relative_load(|τ|, step). `Lanes` (L workers at once): relative_load(l, |τ|,
 // step), has_strength(l) (false: the worker has no strength at all, the first load cannot be held) and
@@ -50,6 +50,15 @@ struct StepStrengthLanes {
   [[nodiscard]] bool has_strength(std::size_t /*l*/) const noexcept { return true; }
   [[nodiscard]] const WorkerStepStrength& lane(std::size_t l) const noexcept { return worker[l]; }
 };
+
+// One worker's strength as the lanes of a one-lane pass (studies/pipeline/phase_kernel.hpp), the arithmetic
+// of a batch's lanes.
+[[nodiscard]] inline SingleStrengthLanes<1> one_lane(const SingleStrength& strength) noexcept {
+  return {{strength.inv_strength_nm}, {true}};
+}
+[[nodiscard]] inline StepStrengthLanes<1> one_lane(const WorkerStepStrength& strength) noexcept {
+  return {{strength}};
+}
 
 // The strength of `worker` for joint `joint` of a study: one value (N·m) at the worker's percentile.
 [[nodiscard]] inline double worker_strength_nm(const ReportedJoint& joint,
@@ -97,7 +106,7 @@ struct StepStrengthLanes {
 
 // Calls `evaluate(lanes)` with the eight lanes of `batch` at joint `joint` of `model`: a strength per step
 // for an anderson_2007 joint (`table`, PhaseTaskModel::step_strength), else one strength per worker; what
-// both phase kernels' evaluate_batch dispatch on.
+// the kernel's evaluate_batch dispatches on.
 template <class Evaluate>
 void with_strength_lanes(const StepStrengthTable* table, const ReportedJoint& joint, const WorkerBatch& batch,
                          Evaluate&& evaluate) {
