@@ -1,7 +1,7 @@
 #pragma once
 // What a population over a task of phases is evaluated with, built once per study and shared by every run
 // of it (a work–rest search extends it by each rest it tries): the task model
-// (studies/pipeline/phase_task_model.hpp), the reporting times, both per-joint kernels (Ma's,
+// (studies/pipeline/phase_task_model.hpp), the reporting times, the cycle kernel under both step laws (Ma's,
 // studies/pipeline/phase_fatigue.hpp, and the 3CC's, studies/pipeline/phase_compartment_fatigue.hpp) and the
 // PopulationEvaluator that picks one per joint. The members refer to one another: not copyable nor movable.
 #include <vector>
