@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace ergopop::models {
 
@@ -252,13 +253,18 @@ std::optional<Anderson2007Parameters> anderson_2007_sd(JointAction action, Sex s
 
 bool anderson_2007_has(JointAction action) { return action_row(action).has_value(); }
 
-Anderson2007AgeGroup anderson_2007_nearest_group(double age_years) {
-  std::size_t best = 0;
-  for (std::size_t g = 1; g < kAnderson2007AgeGroups; ++g)
-    if (std::abs(age_years - kAnderson2007GroupMidAgeYears[g]) <
-        std::abs(age_years - kAnderson2007GroupMidAgeYears[best]))
-      best = g;
-  return static_cast<Anderson2007AgeGroup>(best);
+Anderson2007AgeBlend anderson_2007_age_blend(double age_years) noexcept {
+  const auto& ages = kAnderson2007GroupMidAgeYears;
+  Anderson2007AgeBlend blend;
+  if (!(age_years > ages.front())) return blend;  // also NaN: the youngest group
+  if (age_years >= ages.back()) {
+    blend.lower = blend.upper = kAnderson2007AgeGroups - 1;
+    return blend;
+  }
+  while (age_years > ages[blend.lower + 1]) ++blend.lower;
+  blend.upper = blend.lower + 1;
+  blend.upper_weight = (age_years - ages[blend.lower]) / (ages[blend.upper] - ages[blend.lower]);
+  return blend;
 }
 
 double anderson_2007_angle_factor(const Anderson2007Parameters& p, double angle_rad) {
@@ -279,25 +285,20 @@ double anderson_2007_velocity_factor(const Anderson2007Parameters& p, double vel
 }
 
 double anderson_2007_passive_nm(const Anderson2007Parameters& p, double angle_rad) {
-  return p.b1_nm * std::exp(p.k1_per_rad * angle_rad) + p.b2_nm * std::exp(p.k2_per_rad * angle_rad);
+  double passive_nm = 0.0;
+  if (p.b1_nm > 0.0) passive_nm += p.b1_nm * std::exp(p.k1_per_rad * angle_rad);
+  if (p.b2_nm > 0.0) passive_nm += p.b2_nm * std::exp(p.k2_per_rad * angle_rad);
+  return passive_nm;
 }
 
 Anderson2007Level anderson_2007_level(JointAction action, Sex sex, double age_years) {
-  const auto& ages = kAnderson2007GroupMidAgeYears;
-  std::size_t lower = 0;
-  double weight = 0.0;  // of group lower + 1
-  if (age_years >= ages.back()) {
-    lower = kAnderson2007AgeGroups - 1;
-  } else if (age_years > ages.front()) {
-    while (age_years > ages[lower + 1]) ++lower;
-    weight = (age_years - ages[lower]) / (ages[lower + 1] - ages[lower]);
-  }
-  const Anderson2007Parameters& mean_lo = entry(kTable3Mean, action, sex, lower);
-  const Anderson2007Parameters& sd_lo = entry(kTable3Sd, action, sex, lower);
-  if (weight == 0.0) return {mean_lo.c1, sd_lo.c1};
-  const Anderson2007Parameters& mean_hi = entry(kTable3Mean, action, sex, lower + 1);
-  const Anderson2007Parameters& sd_hi = entry(kTable3Sd, action, sex, lower + 1);
-  return {mean_lo.c1 + weight * (mean_hi.c1 - mean_lo.c1), sd_lo.c1 + weight * (sd_hi.c1 - sd_lo.c1)};
+  const Anderson2007AgeBlend blend = anderson_2007_age_blend(age_years);
+  const double w = blend.upper_weight;
+  const Anderson2007Parameters& mean_lo = entry(kTable3Mean, action, sex, blend.lower);
+  const Anderson2007Parameters& mean_hi = entry(kTable3Mean, action, sex, blend.upper);
+  const Anderson2007Parameters& sd_lo = entry(kTable3Sd, action, sex, blend.lower);
+  const Anderson2007Parameters& sd_hi = entry(kTable3Sd, action, sex, blend.upper);
+  return {(1.0 - w) * mean_lo.c1 + w * mean_hi.c1, (1.0 - w) * sd_lo.c1 + w * sd_hi.c1};
 }
 
 Anderson2007Strength anderson_2007_strength(JointAction action, Sex sex, double age_years, double stature_m,
@@ -305,13 +306,19 @@ Anderson2007Strength anderson_2007_strength(JointAction action, Sex sex, double 
   if (!std::isfinite(stature_m) || stature_m <= 0.0 || !std::isfinite(mass_kg) || mass_kg <= 0.0)
     throw std::invalid_argument("anderson_2007 strength needs a positive stature and mass, got " +
                                 std::to_string(stature_m) + " m and " + std::to_string(mass_kg) + " kg");
-  const Anderson2007Parameters& shape =
-      entry(kTable3Mean, action, sex, group_index(anderson_2007_nearest_group(age_years)));
-  const Anderson2007Level level = anderson_2007_level(action, sex, age_years);
-  const double scale_nm = mass_kg * kAnderson2007GravityM_S2 * stature_m *
-                          anderson_2007_angle_factor(shape, angle_rad) *
-                          anderson_2007_velocity_factor(shape, velocity_rad_s);
-  return {level.mean * scale_nm, level.sd * scale_nm, anderson_2007_passive_nm(shape, angle_rad)};
+  const Anderson2007AgeBlend blend = anderson_2007_age_blend(age_years);
+  const double body_nm = mass_kg * kAnderson2007GravityM_S2 * stature_m;
+  Anderson2007Strength out;
+  for (const auto& [group, weight] :
+       {std::pair{blend.lower, 1.0 - blend.upper_weight}, std::pair{blend.upper, blend.upper_weight}}) {
+    const Anderson2007Parameters& mean = entry(kTable3Mean, action, sex, group);
+    const double scale_nm = body_nm * anderson_2007_angle_factor(mean, angle_rad) *
+                            anderson_2007_velocity_factor(mean, velocity_rad_s);
+    out.active_mean_nm += weight * mean.c1 * scale_nm;
+    out.active_sd_nm += weight * entry(kTable3Sd, action, sex, group).c1 * scale_nm;
+    out.passive_nm += weight * anderson_2007_passive_nm(mean, angle_rad);
+  }
+  return out;
 }
 
 }  // namespace ergopop::models

@@ -32,11 +32,23 @@
 // values at fast eccentric speeds and does not print it; an eccentric (lengthening, ω < 0) contraction is
 // therefore given the isometric torque, v = 1, a conservative choice (eccentric strength exceeds isometric).
 //
+// Passive term: only the one-sided term that assists the action (the exponential with b > 0), as RBDL builds
+// Anderson's passive curve (TorqueMuscleFunctionFactory::createAnderson2007PassiveTorqueAngleCurve keeps
+// "the positive side of the curve", the passive torque of the action's own stretched tissues); the other
+// term, which resists the action, is the opposite action's passive curve with the sign turned, and is not
+// subtracted. Subtracting it made strength negative past about 60° of hip flexion (hip flexion at 80°: 55 N·m
+// active against −1822 N·m passive), an exponential far outside any measured passive hip moment.
+//
+// Bound: the exponential assisting term grows without limit, so every total strength is bounded by the
+// measured maximal torques of another source (models::PublishedStrengthLaw, cap_*): Harbo 2012's predicted
+// peak torque of the same person plus three residual SDs (models/harbo_2012_strength.hpp).
+//
 // Between-worker spread: the SD of the level parameter c1 (the other parameters at their group means).
-// Age: Table 3 has three groups with a gap from 26 to 54 years. The level c1 (mean and SD) is interpolated
-// linearly in age between the groups' mid-ages 21.5 and 60 years, and between 60 and an assumed mid-age of 70
-// for the "over 65" group, held constant outside; the shape parameters (c2 … c6, passive) are those of the
-// group whose mid-age is nearest. Both are this project's assumptions, stated in docs/sources.md.
+// Age (one rule for every parameter): Table 3 has three groups with a gap from 26 to 54 years. A person's
+// strength is the age-weighted mean of the strengths the two groups around their age give (level, shape and
+// passive terms of each group together; weights linear in age between the groups' mid-ages 21.5 and 60
+// years, and between 60 and an assumed mid-age of 70 for the "over 65" group; the nearest group's alone
+// outside 21.5–70). Strength is therefore continuous in age. This project's assumption (docs/sources.md).
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -75,7 +87,7 @@ inline constexpr std::array<JointAction, kAnderson2007ActionCount> kAnderson2007
 // Standard gravity as RBDL's scaling of Table 3 uses it (m/s²).
 inline constexpr double kAnderson2007GravityM_S2 = 9.81;
 
-// Mid-ages (years) of the age groups for the interpolation of c1: 18–25 and 55–65 from the group bounds;
+// Mid-ages (years) of the age groups for the mixing in age: 18–25 and 55–65 from the group bounds;
 // 70 for "over 65" is an assumption (the article's group has no upper bound in RBDL's description).
 inline constexpr std::array<double, kAnderson2007AgeGroups> kAnderson2007GroupMidAgeYears = {21.5, 60.0,
                                                                                              70.0};
@@ -89,24 +101,30 @@ std::optional<Anderson2007Parameters> anderson_2007_sd(JointAction action, Sex s
 
 [[nodiscard]] bool anderson_2007_has(JointAction action);
 
-// The age group whose mid-age is nearest `age_years` (ties to the younger).
-Anderson2007AgeGroup anderson_2007_nearest_group(double age_years);
+// The two age groups whose strengths a person of `age_years` mixes, and the weight of the upper one
+// (0 at or below its lower group's mid-age, 1 at the upper's; lower = upper outside 21.5–70 years).
+struct Anderson2007AgeBlend {
+  std::size_t lower = 0;
+  std::size_t upper = 0;
+  double upper_weight = 0.0;
+};
+Anderson2007AgeBlend anderson_2007_age_blend(double age_years) noexcept;
 
 // cos(c2·(θ − c3)) clamped at 0, dimensionless.
 double anderson_2007_angle_factor(const Anderson2007Parameters& p, double angle_rad);
 // v(ω) above: 1 for ω ≤ 0 (isometric and eccentric), the concentric factor clamped at 0 otherwise.
 double anderson_2007_velocity_factor(const Anderson2007Parameters& p, double velocity_rad_s);
-// b1·e^(k1·θ) + b2·e^(k2·θ), N·m, positive when it assists the action.
+// The assisting terms of b1·e^(k1·θ) + b2·e^(k2·θ) (those with b > 0, see above), N·m, ≥ 0.
 double anderson_2007_passive_nm(const Anderson2007Parameters& p, double angle_rad);
 
 // The strength of one person (sex, age, stature, mass) for one action at one angle and speed: the active
 // part's mean and SD over the person's group (from c1's mean and SD), and the passive part, which the
-// article gives without spread.
+// article gives without spread; the two age groups around the person mixed as described above. No bound.
 struct Anderson2007Strength {
   double active_mean_nm = 0.0;
   double active_sd_nm = 0.0;
   double passive_nm = 0.0;
-  // Total voluntary strength: active + passive (the passive term is negative where it resists the action).
+  // Total voluntary strength before the bound: active + passive.
   [[nodiscard]] double total_mean_nm() const { return active_mean_nm + passive_nm; }
 };
 
@@ -114,7 +132,7 @@ struct Anderson2007Strength {
 Anderson2007Strength anderson_2007_strength(JointAction action, Sex sex, double age_years, double stature_m,
                                             double mass_kg, double angle_rad, double velocity_rad_s);
 
-// The level c1 (mean, SD) interpolated in age as described above.
+// The level c1 (mean, SD) mixed in age as described above.
 struct Anderson2007Level {
   double mean = 0.0;
   double sd = 0.0;
@@ -123,6 +141,8 @@ Anderson2007Level anderson_2007_level(JointAction action, Sex sex, double age_ye
 
 inline constexpr std::string_view kAnderson2007Citation =
     "Anderson, Madigan & Nussbaum 2007, J Biomech 40:3105, Table 3 (read in RBDL, "
-    "addons/muscle/Millard2016TorqueMuscle.cc); level c1 interpolated between age groups (assumption)";
+    "addons/muscle/Millard2016TorqueMuscle.cc); age groups mixed linearly in age, one-sided passive term "
+    "(assumption); total bounded by Harbo 2012 + 3 "
+    "residual SDs";
 
 }  // namespace ergopop::models

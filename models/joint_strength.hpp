@@ -10,6 +10,7 @@
 // (columns S−2σ … S+2σ of Ma et al.'s "Maximum endurance time" table).
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string_view>
 
 #include "models/sex.hpp"
@@ -60,10 +61,12 @@ std::string_view to_string(JointAction action);
 // Inverse of to_string; throws std::invalid_argument listing every accepted name otherwise.
 JointAction parse_joint_action(std::string_view name);
 
-// Population strength for one joint action, sex and posture (N·m).
+// Population strength for one joint action, sex and posture (N·m): normal with this mean and SD, bounded
+// above by cap_nm (a published law's measured maximum, models/published_strength_law.hpp; none otherwise).
 struct StrengthEstimate {
   double mean_nm = 0.0;
   double sd_nm = 0.0;
+  double cap_nm = std::numeric_limits<double>::infinity();
 };
 
 // Anatomical joint angles in degrees, as the body model names them: 0 is the neutral standing
@@ -97,10 +100,11 @@ class StrengthModel {
 // The strength of the worker z standard deviations from the mean: S + z·σ (normal law). The
 // normal law has a lower tail below zero (z < −S/σ, about −4.3 at the paper's shoulder CV); a
 // strength cannot be negative, so that tail is returned as 0 N·m: a worker who cannot hold any
-// load. NaN stays NaN. Allocation-free, for the per-worker loop.
+// load. Above the cap the strength is the cap. NaN stays NaN. Allocation-free, for the per-worker loop.
 inline double strength_at_percentile(const StrengthEstimate& estimate, double z) {
   const double strength_nm = estimate.mean_nm + z * estimate.sd_nm;
-  return strength_nm < 0.0 ? 0.0 : strength_nm;
+  if (strength_nm < 0.0) return 0.0;
+  return strength_nm > estimate.cap_nm ? estimate.cap_nm : strength_nm;
 }
 
 // Standard normal deviate z of a population percentile, e.g. 95 → 1.6449, 50 → 0. Throws

@@ -7,6 +7,7 @@
 #include "models/anderson_2007_strength.hpp"
 #include "models/harbo_2012_strength.hpp"
 #include "models/single_subject_torque_angle.hpp"
+#include "models/strength_moments.hpp"
 
 namespace ergopop::models {
 
@@ -29,9 +30,10 @@ std::string_view anderson_joint(JointAction action) {
 }
 
 void fill_spread(PersonStrengthRow& row) {
-  row.mean_nm = row.active_mean_nm + row.passive_nm;
-  row.sd_nm = row.active_sd_nm;
-  const StrengthEstimate law{row.mean_nm, row.sd_nm};
+  const StrengthEstimate law{row.active_mean_nm + row.passive_nm, row.active_sd_nm, row.cap_nm};
+  const StrengthMoments moments = clamped_strength_moments(law);
+  row.mean_nm = moments.mean_nm;
+  row.sd_nm = moments.sd_nm;
   row.p5_nm = strength_at_percentile(law, z_from_percentile(5.0));
   row.p50_nm = strength_at_percentile(law, 0.0);
   row.p95_nm = strength_at_percentile(law, z_from_percentile(95.0));
@@ -55,12 +57,15 @@ std::vector<PersonStrengthRow> person_strengths(const Person& person, const Join
     const double rate = rate_rad_s(j);
     row.angle_deg = angle * kDegPerRad;
     row.rate_deg_s = rate * kDegPerRad;
-    row.condition = "angle and rate of the posture; 18-25/55-65/>65 groups, level interpolated in age";
+    row.condition =
+        "angle and rate of the posture; 18-25/55-65/>65 groups mixed linearly in age; one-sided passive; "
+        "bounded by Harbo 2012 + 3 RSD";
     const PublishedStrengthParts parts = anderson_2007_law(action, person.sex, angle, rate)
                                              .parts(person.age_years, person.stature_m, person.mass_kg);
     row.active_mean_nm = parts.active_mean_nm;
     row.active_sd_nm = parts.active_sd_nm;
     row.passive_nm = parts.passive_nm;
+    row.cap_nm = parts.cap_nm;
     fill_spread(row);
     rows.push_back(std::move(row));
   }

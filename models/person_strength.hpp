@@ -2,6 +2,7 @@
 // Every published strength of one person at one posture, for `ergopop strength`: per joint action and
 // source, the strength of the person's group (mean, SD, 5th/50th/95th percentile) with its active and
 // passive parts, the angle it was evaluated at and the condition the source measured it in.
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,9 +32,14 @@ struct PersonStrengthRow {
   double active_mean_nm = 0.0;
   double active_sd_nm = 0.0;
   double passive_nm = 0.0;
-  double mean_nm = 0.0;  // active + passive
+  // The bound on the total (anderson_2007: Harbo 2012's prediction + 3 residual SDs), +∞ without one.
+  double cap_nm = std::numeric_limits<double>::infinity();
+  // Mean, SD and percentiles of one quantity: the strength N(active + passive, active SD) of the person's
+  // group floored at 0 and bounded by cap_nm, as every run uses it (models::strength_at_percentile; mean
+  // and SD by models::clamped_strength_moments).
+  double mean_nm = 0.0;
   double sd_nm = 0.0;
-  double p5_nm = 0.0;  // S + z·σ at z(5 %), z(50 %), z(95 %), floored at 0 (models::strength_at_percentile)
+  double p5_nm = 0.0;  // at z(5 %), z(50 %), z(95 %)
   double p50_nm = 0.0;
   double p95_nm = 0.0;
   bool inside_sample = true;  // harbo_2012: the person lies in the article's sample ranges

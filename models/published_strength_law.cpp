@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "models/harbo_2012_strength.hpp"
 #include "models/single_subject_torque_angle.hpp"
@@ -47,24 +48,11 @@ double action_direction(JointAction action) {
   }
 }
 
-PublishedStrengthLaw::Level PublishedStrengthLaw::level_at(double age_years) const noexcept {
-  const auto& ages = kAnderson2007GroupMidAgeYears;
-  Level out;
-  for (std::size_t g = 1; g < kAnderson2007AgeGroups; ++g)
-    if (std::abs(age_years - ages[g]) < std::abs(age_years - ages[out.nearest_group])) out.nearest_group = g;
-  out.mean = level_mean.front();
-  out.sd = level_sd.front();
-  if (age_years >= ages.back()) {
-    out.mean = level_mean.back();
-    out.sd = level_sd.back();
-  } else if (age_years > ages.front()) {
-    std::size_t lower = 0;
-    while (age_years > ages[lower + 1]) ++lower;
-    const double w = (age_years - ages[lower]) / (ages[lower + 1] - ages[lower]);
-    out.mean = level_mean[lower] + w * (level_mean[lower + 1] - level_mean[lower]);
-    out.sd = level_sd[lower] + w * (level_sd[lower + 1] - level_sd[lower]);
-  }
-  return out;
+double PublishedStrengthLaw::cap_at(double age_years, double stature_m, double mass_kg) const noexcept {
+  if (!has_cap) return std::numeric_limits<double>::infinity();
+  const double cap_nm =
+      cap_constant_nm + cap_per_year_nm * age_years + cap_per_m_nm * stature_m + cap_per_kg_nm * mass_kg;
+  return cap_nm > 0.0 ? cap_nm : 0.0;
 }
 
 PublishedStrengthParts PublishedStrengthLaw::parts(double age_years, double stature_m,
@@ -72,12 +60,16 @@ PublishedStrengthParts PublishedStrengthLaw::parts(double age_years, double stat
   PublishedStrengthParts out;
   out.active_mean_nm = constant_nm + per_year_nm * age_years + per_m_nm * stature_m + per_kg_nm * mass_kg;
   out.active_sd_nm = sd_constant_nm;
+  out.cap_nm = cap_at(age_years, stature_m, mass_kg);
   if (!has_level) return out;
-  const Level level = level_at(age_years);
-  const double body_nm = factor_m_s2[level.nearest_group] * stature_m * mass_kg;
-  out.active_mean_nm += level.mean * body_nm;
-  out.active_sd_nm += level.sd * body_nm;
-  out.passive_nm = passive_nm[level.nearest_group];
+  const Anderson2007AgeBlend blend = anderson_2007_age_blend(age_years);
+  const double body_kg_m = stature_m * mass_kg;
+  for (const auto& [g, w] :
+       {std::pair{blend.lower, 1.0 - blend.upper_weight}, std::pair{blend.upper, blend.upper_weight}}) {
+    out.active_mean_nm += w * level_mean[g] * factor_m_s2[g] * body_kg_m;
+    out.active_sd_nm += w * level_sd[g] * factor_m_s2[g] * body_kg_m;
+    out.passive_nm += w * passive_nm[g];
+  }
   return out;
 }
 
@@ -99,6 +91,14 @@ PublishedStrengthLaw anderson_2007_law(JointAction action, Sex sex, double angle
     law.level_mean[g] = mean.c1;
     law.level_sd[g] = anderson_2007_sd(action, sex, group)->c1;
   }
+  // The bound: Harbo 2012's equation for the action (isometric where the article has one) + 3 residual SDs.
+  const HarboEquation bound = *harbo_2012_equation_for(action);
+  const HarboCoefficients& c = bound.by_sex[static_cast<std::size_t>(sex_index(sex))];
+  law.has_cap = true;
+  law.cap_constant_nm = c.intercept_nm + kAnderson2007CapResidualSds * c.residual_sd_nm;
+  law.cap_per_year_nm = c.per_year_nm;
+  law.cap_per_m_nm = c.per_m_nm;
+  law.cap_per_kg_nm = c.per_kg_nm;
   return law;
 }
 

@@ -7,15 +7,21 @@
 //   sd   = sd_constant + level_sd(age)·factor(age)·H·M
 //
 // Harbo 2012 (models/harbo_2012_strength.hpp) fills the linear terms and sd_constant (its residual SD).
-// Anderson 2007 (models/anderson_2007_strength.hpp) fills the product term: the level c1 (mean and SD)
-// interpolated in age, times g·angle factor·velocity factor of the age group nearest the worker, plus that
-// group's passive torque (reported apart, as the active and passive parts).
+// Anderson 2007 (models/anderson_2007_strength.hpp) fills the product term, per age group: the level c1
+// (mean and SD) times g·angle factor·velocity factor, plus the group's passive torque (reported apart, as
+// the active and passive parts); a worker's strength mixes the two groups around their age with weights
+// linear in age (models::anderson_2007_age_blend), every term together. Its total is bounded above by
+//   cap = cap_constant + cap_per_year·age + cap_per_m·H + cap_per_kg·M
+// Harbo 2012's prediction for the same person and action plus three residual SDs (the torque 99.87 % of
+// persons of that sex, age, stature and mass stay below in Harbo's sample): the measured maximal torques
+// that keep an exponential passive term from giving a strength no one has measured.
 // harbo_2012_angle (the composite) fills the linear terms and sd_constant with Harbo's, each multiplied by a
 // single-subject torque–angle shape s(θ) normalised to 1 at Harbo's test angle
 // (models/single_subject_torque_angle.hpp): the population level and spread are Harbo's, only the angle
 // dependence is one subject's.
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string_view>
 
 #include "models/anderson_2007_strength.hpp"
@@ -25,6 +31,9 @@
 namespace ergopop::models {
 
 enum class PublishedStrengthSource { anderson_2007, harbo_2012, harbo_2012_angle };
+
+// How many of Harbo 2012's residual SDs above its prediction Anderson 2007's total strength is bounded at.
+inline constexpr double kAnderson2007CapResidualSds = 3.0;
 
 inline constexpr std::string_view kHarbo2012AngleCitation =
     "Harbo, Brincks & Andersen 2012 isometric regression (level and residual SD) x single-subject shape "
@@ -38,7 +47,8 @@ struct PublishedStrengthParts {
   double active_mean_nm = 0.0;
   double active_sd_nm = 0.0;
   double passive_nm = 0.0;
-  [[nodiscard]] StrengthEstimate total() const { return {active_mean_nm + passive_nm, active_sd_nm}; }
+  double cap_nm = std::numeric_limits<double>::infinity();  // bound on the total (Anderson 2007)
+  [[nodiscard]] StrengthEstimate total() const { return {active_mean_nm + passive_nm, active_sd_nm, cap_nm}; }
 };
 
 struct PublishedStrengthLaw {
@@ -58,16 +68,15 @@ struct PublishedStrengthLaw {
   std::array<double, kAnderson2007AgeGroups> passive_nm{};
   std::array<double, kAnderson2007AgeGroups> level_mean{};
   std::array<double, kAnderson2007AgeGroups> level_sd{};
+  // Bound on the total (has_cap): N·m, N·m per year, per metre, per kilogram.
+  bool has_cap = false;
+  double cap_constant_nm = 0.0;
+  double cap_per_year_nm = 0.0;
+  double cap_per_m_nm = 0.0;
+  double cap_per_kg_nm = 0.0;
 
-  // The product term's level for a person of `age_years` (has_level): the age group whose shape applies
-  // (models::anderson_2007_nearest_group) and c1's mean and SD interpolated between the groups' mid-ages
-  // (models::anderson_2007_level), without the table lookups. Allocation- and exception-free.
-  struct Level {
-    std::size_t nearest_group = 0;
-    double mean = 0.0;
-    double sd = 0.0;
-  };
-  [[nodiscard]] Level level_at(double age_years) const noexcept;
+  // The bound for a person (+∞ without has_cap, never below 0). Allocation- and exception-free.
+  [[nodiscard]] double cap_at(double age_years, double stature_m, double mass_kg) const noexcept;
 
   // The person's strength, active and passive. Allocation- and exception-free.
   [[nodiscard]] PublishedStrengthParts parts(double age_years, double stature_m,

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -19,8 +21,11 @@ constexpr std::string_view kNotes =
     "harbo_2012_angle = harbo_2012 x a single-subject shape (Jackson 2010 / Kentel 2011), one person's "
     "torque-angle curve normalised to 1 at Harbo's test angle: the level and spread are Harbo's, the angle "
     "dependence one subject's; "
-    "anderson_2007 eccentric contractions are given the isometric strength; p5/p50/p95 = mean + z*SD of the "
-    "person's group (normal law), floored at 0.";
+    "anderson_2007 eccentric contractions are given the isometric strength, only the passive term that "
+    "assists the action is added, and the total is bounded by cap_nm (Harbo 2012's prediction for the "
+    "person + 3 residual SDs); mean_nm, sd_nm and p5/p50/p95 are of one quantity: the person's group's "
+    "normal law N(active + passive, active SD) floored at 0 and bounded by cap_nm, as runs use it; "
+    "active_nm and passive_nm are the unbounded parts.";
 
 bool is_composite(const studies::CapableJoint& c) { return c.model == "harbo_2012_angle"; }
 
@@ -31,15 +36,16 @@ std::string render_strength_table(const models::Person& person,
   std::string out =
       fmt::format("# Published joint strength: {}, {:.0f} years, {:.3f} m, {:.1f} kg\n\n",
                   models::to_string(person.sex), person.age_years, person.stature_m, person.mass_kg);
-  out += fmt::format("{:<21} {:<16} {:>9} {:>8} {:>8} {:>8} {:>8} {:>9} {:>10} {:>9} {:>9}  {}\n", "action",
-                     "model", "mean_nm", "sd_nm", "p5_nm", "p50_nm", "p95_nm", "active_nm", "passive_nm",
-                     "angle_deg", "rate_deg_s", "condition");
+  out += fmt::format("{:<21} {:<16} {:>9} {:>8} {:>8} {:>8} {:>8} {:>9} {:>9} {:>10} {:>9} {:>9}  {}\n",
+                     "action", "model", "mean_nm", "sd_nm", "p5_nm", "p50_nm", "p95_nm", "cap_nm",
+                     "active_nm", "passive_nm", "angle_deg", "rate_deg_s", "condition");
   for (const models::PersonStrengthRow& r : rows) {
+    const std::string cap = std::isfinite(r.cap_nm) ? fmt::format("{:.1f}", r.cap_nm) : std::string("-");
     out += fmt::format(
-        "{:<21} {:<16} {:>9.1f} {:>8.1f} {:>8.1f} {:>8.1f} {:>8.1f} {:>9.1f} {:>10.2f} {:>9.1f} "
+        "{:<21} {:<16} {:>9.1f} {:>8.1f} {:>8.1f} {:>8.1f} {:>8.1f} {:>9} {:>9.1f} {:>10.2f} {:>9.1f} "
         "{:>10.1f}  {}{}\n",
         models::to_string(r.action), models::to_string(r.source), r.mean_nm, r.sd_nm, r.p5_nm, r.p50_nm,
-        r.p95_nm, r.active_mean_nm, r.passive_nm, r.angle_deg, r.rate_deg_s, r.condition,
+        r.p95_nm, cap, r.active_mean_nm, r.passive_nm, r.angle_deg, r.rate_deg_s, r.condition,
         r.inside_sample ? "" : " [outside the article's sample ranges]");
   }
   out += fmt::format("\nSources: {}.\n{}.\n{}.\nNotes: {}\n", models::kAnderson2007Citation,
@@ -56,20 +62,23 @@ std::string render_strength_json(const models::Person& person,
                     {"mass_kg", person.mass_kg}};
   nlohmann::ordered_json actions = nlohmann::ordered_json::object();
   for (const models::PersonStrengthRow& r : rows) {
-    nlohmann::ordered_json entry = {{"model", models::to_string(r.source)},
-                                    {"mean_nm", r.mean_nm},
-                                    {"sd_nm", r.sd_nm},
-                                    {"p5_nm", r.p5_nm},
-                                    {"p50_nm", r.p50_nm},
-                                    {"p95_nm", r.p95_nm},
-                                    {"active_mean_nm", r.active_mean_nm},
-                                    {"active_sd_nm", r.active_sd_nm},
-                                    {"passive_nm", r.passive_nm},
-                                    {"joint", r.joint},
-                                    {"angle_deg", r.angle_deg},
-                                    {"rate_deg_s", r.rate_deg_s},
-                                    {"condition", r.condition},
-                                    {"inside_sample", r.inside_sample}};
+    nlohmann::ordered_json entry = {
+        {"model", models::to_string(r.source)},
+        {"mean_nm", r.mean_nm},
+        {"sd_nm", r.sd_nm},
+        {"p5_nm", r.p5_nm},
+        {"p50_nm", r.p50_nm},
+        {"p95_nm", r.p95_nm},
+        {"strength_bounds", std::isfinite(r.cap_nm) ? "floored at 0, capped at cap_nm" : "floored at 0"},
+        {"active_mean_nm", r.active_mean_nm},
+        {"active_sd_nm", r.active_sd_nm},
+        {"passive_nm", r.passive_nm},
+        {"joint", r.joint},
+        {"angle_deg", r.angle_deg},
+        {"rate_deg_s", r.rate_deg_s},
+        {"condition", r.condition},
+        {"inside_sample", r.inside_sample}};
+    if (std::isfinite(r.cap_nm)) entry["cap_nm"] = r.cap_nm;
     if (r.source == models::PublishedStrengthSource::harbo_2012_angle)
       entry["shape"] = std::string(models::kSingleSubjectShapeLabel);
     actions[std::string(models::to_string(r.action))].push_back(std::move(entry));

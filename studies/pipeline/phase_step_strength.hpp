@@ -4,12 +4,14 @@
 // angle and Savitzky–Golay rate, the same frame whose torques act over the step). A worker's strength at
 // step k is the held posture's rule (models::PublishedStrengthLaw::parts, then
 // models::strength_at_percentile) evaluated at that step:
-//   Sₖ = (c1 + z·SD(c1))·H·M · g·cos-factor(θₖ)·v(ωₖ) + passive(θₖ)
-// with c1 and its SD interpolated at the worker's age, the angle and velocity factors and the passive torque
-// those of the worker's sex and nearest age group, and ω turned into the action's shortening speed as for the
-// held posture (models::anderson_2007_law). Only the level (c1 + z·SD(c1))·H·M depends on the worker: the
-// rest is computed once per study, per step and per (sex, age group) (StepStrengthTable), so the per-worker
-// kernel costs one multiply-add and one division per step (studies/pipeline/phase_fatigue.hpp).
+//   Sₖ = min(cap, Σ_g w_g·[(c1_g + z·SD(c1_g))·H·M · g·cos-factor_g(θₖ)·v_g(ωₖ) + passive_g(θₖ)])
+// over the two age groups g around the worker's age with weights w_g linear in age
+// (models::anderson_2007_age_blend), the worker's sex, ω turned into the action's shortening speed as for the
+// held posture (models::anderson_2007_law), and cap the worker's measured-maximum bound
+// (models::PublishedStrengthLaw::cap_at). Only the two levels w_g·(c1_g + z·SD(c1_g))·H·M, the weights and
+// the cap depend on the worker: the factors are computed once per study, per step and per (sex, age group)
+// (StepStrengthTable), so the per-worker kernel costs two multiply-adds for each group, a min and one
+// division per step (studies/pipeline/phase_fatigue.hpp).
 //
 // Sₖ ≤ 0 (the normal law's far lower tail, or a passive torque that resists more than the muscles give):
 // the step cannot be held, f = ∞ and the worker is exhausted at that step, as the held posture treats a
@@ -35,11 +37,19 @@ struct StepStrengthFactors {
 
 // One worker's strength at every step of the cycle.
 struct WorkerStepStrength {
-  const StepStrengthFactors* steps = nullptr;  // the worker's sex and age group's row
-  double level_kg_m = 0.0;                     // (c1 + z·SD(c1))·H·M
+  const StepStrengthFactors* lower = nullptr;  // the rows of the worker's sex and two age groups
+  const StepStrengthFactors* upper = nullptr;
+  double lower_level_kg_m = 0.0;  // w_g·(c1_g + z·SD(c1_g))·H·M
+  double upper_level_kg_m = 0.0;
+  double lower_weight = 0.0;  // w_g, for the passive torque
+  double upper_weight = 0.0;
+  double cap_nm = std::numeric_limits<double>::infinity();
 
   [[nodiscard]] double strength_nm(std::size_t step) const noexcept {
-    return level_kg_m * steps[step].factor_m_s2 + steps[step].passive_nm;
+    const double strength =
+        lower_level_kg_m * lower[step].factor_m_s2 + lower_weight * lower[step].passive_nm +
+        upper_level_kg_m * upper[step].factor_m_s2 + upper_weight * upper[step].passive_nm;
+    return strength > cap_nm ? cap_nm : strength;
   }
   // f = |τ|/Sₖ, ∞ when Sₖ ≤ 0.
   [[nodiscard]] double relative_load(double torque_abs_nm, std::size_t step) const noexcept {
@@ -71,9 +81,17 @@ class StepStrengthTable {
   [[nodiscard]] WorkerStepStrength worker(const models::PublishedStrengthLaw& law, models::Sex sex,
                                           double age_years, double stature_m, double mass_kg,
                                           double strength_z) const noexcept {
-    const models::PublishedStrengthLaw::Level level = law.level_at(age_years);
-    return {rows_[row_of(sex, level.nearest_group)].data(),
-            (level.mean + strength_z * level.sd) * stature_m * mass_kg};
+    const models::Anderson2007AgeBlend blend = models::anderson_2007_age_blend(age_years);
+    const double lower_weight = 1.0 - blend.upper_weight;
+    const double body_kg_m = stature_m * mass_kg;
+    return {rows_[row_of(sex, blend.lower)].data(),
+            rows_[row_of(sex, blend.upper)].data(),
+            lower_weight * (law.level_mean[blend.lower] + strength_z * law.level_sd[blend.lower]) * body_kg_m,
+            blend.upper_weight * (law.level_mean[blend.upper] + strength_z * law.level_sd[blend.upper]) *
+                body_kg_m,
+            lower_weight,
+            blend.upper_weight,
+            law.cap_at(age_years, stature_m, mass_kg)};
   }
 
  private:

@@ -63,8 +63,9 @@ TEST(Anderson2007Strength, PeakIsometricTorqueIsC1TimesWeightTimesStature) {
       anderson_2007_strength(JointAction::hip_extension, Sex::male, 21.5, 1.80, 80.0, c3, 0.0);
   EXPECT_NEAR(s.active_mean_nm, 227.435, 1e-3);
   EXPECT_NEAR(s.active_sd_nm, 69.219, 1e-3);
-  // Passive: −1.21·e^(−6.351·0.932) + 0.476·e^(5.91·0.932) = −0.00325 + 117.42 N·m.
-  EXPECT_NEAR(s.passive_nm, -1.21 * std::exp(-6.351 * c3) + 0.476 * std::exp(5.91 * c3), 1e-12);
+  // Passive, the assisting term only (b2 = 0.476 > 0; b1 = −1.21 resists and is dropped, header):
+  // 0.476·e^(5.91·0.932) = 117.42 N·m.
+  EXPECT_NEAR(s.passive_nm, 0.476 * std::exp(5.91 * c3), 1e-12);
   EXPECT_NEAR(s.passive_nm, 117.42, 0.01);
 }
 
@@ -96,18 +97,25 @@ TEST(Anderson2007Strength, VelocityFactorIsThreeQuartersAtC4AndHalfAtC5) {
   EXPECT_EQ(anderson_2007_velocity_factor(hip, 1.01 * omega_max), 0.0);
 }
 
-TEST(Anderson2007Strength, PassiveKneeTermAtFullExtension) {
-  // Knee extension, male, 18-25: b1 = k1 = 0, b2 = −6.25 N·m: at θ = 0 the passive term resists by 6.25 N·m,
-  // and knee flexion (b2 = +6.25) is assisted by as much.
-  EXPECT_NEAR(
-      anderson_2007_strength(JointAction::knee_extension, Sex::male, 20, 1.8, 80, 0.0, 0.0).passive_nm, -6.25,
-      1e-12);
+TEST(Anderson2007Strength, PassiveTermIsOneSided) {
+  // Knee extension, male, 18-25: b1 = k1 = 0, b2 = −6.25 N·m: the term resists the action, so no passive
+  // torque is added; knee flexion (b2 = +6.25) is assisted by 6.25 N·m at full extension.
+  EXPECT_EQ(anderson_2007_strength(JointAction::knee_extension, Sex::male, 20, 1.8, 80, 0.0, 0.0).passive_nm,
+            0.0);
   EXPECT_NEAR(anderson_2007_strength(JointAction::knee_flexion, Sex::male, 20, 1.8, 80, 0.0, 0.0).passive_nm,
               6.25, 1e-12);
+  // Every action, group and angle from −60° to 150°: the passive part never subtracts.
+  for (JointAction action : kAnderson2007Actions)
+    for (Sex sex : {Sex::male, Sex::female})
+      for (double deg = -60.0; deg <= 150.0; deg += 5.0)
+        EXPECT_GE(anderson_2007_strength(action, sex, 65.0, 1.7, 70.0, deg * std::numbers::pi / 180.0, 0.0)
+                      .passive_nm,
+                  0.0)
+            << to_string(action) << " " << deg;
 }
 
-TEST(Anderson2007Strength, LevelIsInterpolatedBetweenGroupMidAges) {
-  // Midway between 21.5 and 60 years: (0.161 + 0.171)/2 = 0.166, SD (0.049 + 0.043)/2 = 0.046.
+TEST(Anderson2007Strength, AgeGroupsAreMixedLinearlyBetweenMidAges) {
+  // Midway between 21.5 and 60 years: c1 (0.161 + 0.171)/2 = 0.166, SD (0.049 + 0.043)/2 = 0.046.
   const Anderson2007Level mid = anderson_2007_level(JointAction::hip_extension, Sex::male, 40.75);
   EXPECT_NEAR(mid.mean, 0.166, 1e-12);
   EXPECT_NEAR(mid.sd, 0.046, 1e-12);
@@ -116,9 +124,22 @@ TEST(Anderson2007Strength, LevelIsInterpolatedBetweenGroupMidAges) {
   EXPECT_EQ(anderson_2007_level(JointAction::hip_extension, Sex::male, 90.0).mean, 0.144);
   // 65 years: halfway between 60 (0.171) and 70 (0.144).
   EXPECT_NEAR(anderson_2007_level(JointAction::hip_extension, Sex::male, 65.0).mean, 0.1575, 1e-12);
-  EXPECT_EQ(anderson_2007_nearest_group(40.0), Group::young_18_to_25);
-  EXPECT_EQ(anderson_2007_nearest_group(41.0), Group::middle_55_to_65);
-  EXPECT_EQ(anderson_2007_nearest_group(66.0), Group::senior_over_65);
+  const Anderson2007AgeBlend at_40 = anderson_2007_age_blend(40.0);
+  EXPECT_EQ(at_40.lower, 0u);
+  EXPECT_EQ(at_40.upper, 1u);
+  EXPECT_NEAR(at_40.upper_weight, 18.5 / 38.5, 1e-15);
+  EXPECT_EQ(anderson_2007_age_blend(80.0).lower, 2u);
+  EXPECT_EQ(anderson_2007_age_blend(80.0).upper_weight, 0.0);
+  // The whole strength mixes with the same weight: a woman of 1.65 m and 62 kg at 90° of hip flexion, hip
+  // extension, 40.75 years (halfway): the mean of the two groups' strengths at that angle (each computed from
+  // its own row: c1, c2, c3 and b2, k2 of 18-25 and of 55-65).
+  const double theta = std::numbers::pi / 2.0;
+  const double body = 62.0 * 9.81 * 1.65;
+  const double young = 0.181 * body * std::cos(0.697 * (theta - 1.242)) + 0.239 * std::exp(3.872 * theta);
+  const double middle = 0.14 * body * std::cos(0.83 * (theta - 1.241)) + 0.013 * std::exp(6.479 * theta);
+  EXPECT_NEAR(anderson_2007_strength(JointAction::hip_extension, Sex::female, 40.75, 1.65, 62.0, theta, 0.0)
+                  .total_mean_nm(),
+              0.5 * (young + middle), 1e-9);
 }
 
 TEST(Anderson2007Strength, RejectsActionsAndBodiesItHasNoDataFor) {

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 #include "models/harbo_2012_strength.hpp"
@@ -29,6 +32,65 @@ TEST(PublishedStrengthLaw, Anderson2007AgreesWithTheDirectEvaluationAtEveryAge) 
       }
     }
   }
+}
+
+TEST(PublishedStrengthLaw, Anderson2007IsBoundedByHarbosPredictionPlusThreeResidualSds) {
+  // Hand calculation, hip extension of a man of 25 years, 1.759 m, 78.9 kg: Harbo's isokinetic equation
+  // −49.8 − 0.97·25 + 103·1.759 + 1.14·78.9 = 197.073 N·m, + 3·41.0 = 320.073 N·m.
+  const PublishedStrengthLaw law =
+      anderson_2007_law(JointAction::hip_extension, Sex::male, 80.0 * std::numbers::pi / 180.0, 0.0);
+  EXPECT_NEAR(law.cap_at(25.0, 1.759, 78.9), 320.073, 1e-9);
+  const PublishedStrengthParts parts = law.parts(25.0, 1.759, 78.9);
+  EXPECT_NEAR(parts.cap_nm, 320.073, 1e-9);
+  // At 80° the unbounded sum is far above (the passive exponential alone 0.476·e^(5.91·1.3963) = 1822 N·m):
+  // every percentile is the cap.
+  EXPECT_GT(parts.active_mean_nm + parts.passive_nm, 1800.0);
+  EXPECT_EQ(strength_at_percentile(parts.total(), 0.0), parts.cap_nm);
+  EXPECT_EQ(strength_at_percentile(parts.total(), -1.645), parts.cap_nm);
+  // Every action has a bound, and Harbo's laws none (they are the measurement).
+  for (JointAction action : kAnderson2007Actions)
+    EXPECT_TRUE(anderson_2007_law(action, Sex::female, 0.3, 0.0).has_cap) << to_string(action);
+  EXPECT_FALSE(
+      std::isfinite(harbo_2012_law(JointAction::elbow_flexion, Sex::male).parts(40, 1.8, 80).cap_nm));
+}
+
+TEST(PublishedStrengthLaw, Anderson2007HasNoJumpInAgeForAnyAction) {
+  // Every action, both sexes, 18 to 90 years in 0.1-year steps, at six angles of its joint and three
+  // percentiles, a person of 1.65 m and 62 kg: the strength a worker gets (bounded, floored,
+  // models::strength_at_percentile). Mixing two groups linearly between mid-ages makes the unbounded strength
+  // piecewise linear in age, and the floor and the cap (whose own slope is Harbo's per-year coefficient) do
+  // not steepen it, so no 0.1-year step exceeds 0.1·(the steepest slope between adjacent groups' strengths
+  // + |Harbo's per-year coefficient|). Stated bound for every case: 15 N·m per 0.1 year; the nearest-group
+  // rule it replaces jumped by 235 N·m at 40.75 years (women, hip extension at 90°: 261.6 → 496.9 N·m).
+  constexpr double kBoundNm = 15.0;
+  const auto& mid = kAnderson2007GroupMidAgeYears;
+  for (JointAction action : kAnderson2007Actions)
+    for (Sex sex : {Sex::male, Sex::female})
+      for (double deg : {-20.0, 0.0, 30.0, 60.0, 80.0, 90.0}) {
+        const PublishedStrengthLaw law = anderson_2007_law(action, sex, deg * std::numbers::pi / 180.0, 0.0);
+        for (double z : {-1.645, 0.0, 1.645}) {
+          const auto unbounded = [&](double age) {
+            const PublishedStrengthParts p = law.parts(age, 1.65, 62.0);
+            return p.active_mean_nm + z * p.active_sd_nm + p.passive_nm;
+          };
+          double steepest = std::abs(law.cap_per_year_nm);
+          for (std::size_t g = 0; g + 1 < mid.size(); ++g)
+            steepest = std::max(
+                steepest, std::abs(law.cap_per_year_nm) +
+                              std::abs(unbounded(mid[g + 1]) - unbounded(mid[g])) / (mid[g + 1] - mid[g]));
+          double previous = strength_at_percentile(law.at(18.0, 1.65, 62.0), z);
+          double worst = 0.0;
+          for (int step = 1; step <= 720; ++step) {
+            const double now = strength_at_percentile(law.at(18.0 + 0.1 * step, 1.65, 62.0), z);
+            worst = std::max(worst, std::abs(now - previous));
+            previous = now;
+          }
+          const std::string what =
+              std::string(to_string(action)) + " " + std::string(to_string(sex)) + " " + std::to_string(deg);
+          EXPECT_LE(worst, 0.1 * steepest + 1e-9) << what << " deg, z " << z;
+          EXPECT_LE(worst, kBoundNm) << what << " deg, z " << z;
+        }
+      }
 }
 
 TEST(PublishedStrengthLaw, ExtendingTheKneeIsConcentricForTheExtensors) {

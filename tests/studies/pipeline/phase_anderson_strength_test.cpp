@@ -19,6 +19,7 @@
 
 #include "models/anderson_2007_strength.hpp"
 #include "models/fatigue_model.hpp"
+#include "models/harbo_2012_strength.hpp"
 #include "models/ma_recovery_model.hpp"
 #include "models/published_strength_law.hpp"
 #include "studies/input/reporting_times.hpp"
@@ -92,26 +93,33 @@ double torque_abs_nm(const PhaseTaskModel& model, std::size_t s, const WorkerDra
 }
 
 // The model's own function at a frame: knee extension shortens when the knee's anatomical rate is negative
-// (models::action_direction), and the worker's strength is mean + z·SD of the active part plus the passive.
+// (models::action_direction), and the worker's strength is mean + z·SD of the active part plus the passive,
+// bounded by Harbo 2012's prediction + 3 residual SDs.
 double strength_from_model(const WorkerDraws& w, double angle_rad, double rate_rad_s) {
   const models::Anderson2007Strength s =
       models::anderson_2007_strength(models::JointAction::knee_extension, w.sex, w.age_years, w.stature_m,
                                      w.mass_kg, angle_rad, -rate_rad_s);
-  return s.active_mean_nm + w.strength_z[0] * s.active_sd_nm + s.passive_nm;
+  const models::HarboPrediction bound =
+      models::harbo_2012_predict(*models::harbo_2012_equation_for(models::JointAction::knee_extension), w.sex,
+                                 w.age_years, w.stature_m, w.mass_kg);
+  return std::min(s.active_mean_nm + w.strength_z[0] * s.active_sd_nm + s.passive_nm,
+                  bound.mean_nm + 3.0 * bound.sd_nm);
 }
 
 // Hand calculation, knee extension, man of 40 years, 1.75 m, 75 kg, z = 0.5, at θ = 60° (1.0471976 rad)
 // while the knee extends at 1 rad/s (a ramp of the knee angle, whose Savitzky–Golay rate is exact), Table 3
-// (models/anderson_2007_strength.cpp):
-//   c1: 18–25 mean 0.163 SD 0.040, 55–65 mean 0.156 SD 0.031; at 40 years w = (40 − 21.5)/(60 − 21.5) =
-//     0.4805195: mean 0.1596364, SD 0.0356753; c1 + z·SD = 0.1774740
+// (models/anderson_2007_strength.cpp), the groups 18–25 and 55–65 mixed with weight
+// w = (40 − 21.5)/(60 − 21.5) = 0.4805195 on 55–65 (models::anderson_2007_age_blend):
 //   m·g·h = 75 · 9.81 · 1.75 = 1287.5625 N·m
-//   nearest group 18–25 (|40 − 21.5| < |40 − 60|): c2 1.258, c3 1.133, c4 1.517, c5 3.952, b2 −6.25, k2
-//   −4.521 angle factor cos(1.258 · (1.0471976 − 1.133)) = cos(−0.1079395) = 0.9941802 v(1) = (2·1.517·3.952
-//   + (3.952 − 3·1.517)) / (2·1.517·3.952 + (2·3.952 − 4·1.517)) = 11.391368 / 13.826368
-//        = 0.8238872
-//   passive −6.25 · e^(−4.521 · 1.0471976) = −6.25 · e^(−4.7343801) = −0.0549243 N·m
-//   S = 0.1774740 · 1287.5625 · 0.9941802 · 0.8238872 − 0.0549243 = 187.16989 − 0.05492 = 187.11497 N·m
+//   18–25: c1 + z·SD = 0.163 + 0.5·0.040 = 0.183; cos(1.258 · (1.0471976 − 1.133)) = 0.9941802;
+//     v(1) = (2·1.517·3.952 + (3.952 − 3·1.517)) / (2·1.517·3.952 + (2·3.952 − 4·1.517)) = 0.8238872
+//     → 0.183 · 1287.5625 · 0.9941802 · 0.8238872 = 192.99777 N·m
+//   55–65: 0.156 + 0.5·0.031 = 0.1715; cos(1.225 · (1.0471976 − 1.173)) = 0.9881489;
+//     v(1) = (2·1.518·3.954 + (3.954 − 3·1.518)) / (2·1.518·3.954 + (2·3.954 − 4·1.518)) = 0.8239928
+//     → 179.79526 N·m
+//   passive: none (b2 < 0 resists knee extension; one-sided, models/anderson_2007_strength.hpp)
+//   S = (1 − w)·192.99777 + w·179.79526 = 186.65371 N·m, below the bound (Harbo isometric knee extension
+//   −107.9 − 1.4·40 + 158·1.75 + 1.75·75 + 3·46.7 = 383.95 N·m)
 TEST(PhaseAndersonStrength, OneStepByHand) {
   const std::string clip = clip_file("ergopop_anderson_ramp.csv", 21, [](double t) {
     return 60.0 + kRadToDeg * (0.2 - t);  // −1 rad/s, 60° at t = 0.2 s (frame 10)
@@ -121,7 +129,7 @@ TEST(PhaseAndersonStrength, OneStepByHand) {
   const PhaseTaskModel model(study);
   ASSERT_NE(model.step_strength(0), nullptr);
   const WorkerDraws w = worker_of(models::Sex::male, 40.0, 1.75, 75.0, 0.5, 1.0);
-  const double hand_nm = 187.11497006;
+  const double hand_nm = 186.65370601;
   const WorkerStepStrength strength = model.step_strength(0)->worker(
       model.strengths().joints()[0].published_law[0], w.sex, w.age_years, w.stature_m, w.mass_kg, 0.5);
   EXPECT_NEAR(strength.strength_nm(10), hand_nm, 1e-9 * hand_nm);
@@ -212,10 +220,10 @@ TEST(PhaseAndersonStrength, EnduranceIsTheClosedFormOnTheExpandedHistory) {
   EXPECT_EQ(exhausted, 2);
 }
 
-// Knee flexed 133° for a man over 65 (nearest group >65): beyond that group's active range, θ > c3 + π/(2·c2)
-// = 1.067 + π/2.62 = 2.266 rad = 129.8° (Table 3), so only the passive torque is left, which resists knee
-// extension (b2 = −10.519 N·m < 0): S < 0, the step cannot be held, and the worker is exhausted as it starts
-// (10 s), as the held posture treats a non-positive strength.
+// Knee flexed 133° for a man of 72 (over 70: the >65 group alone): beyond that group's active range,
+// θ > c3 + π/(2·c2) = 1.067 + π/2.62 = 2.266 rad = 129.8° (Table 3), and its passive term resists knee
+// extension (b2 = −10.519 N·m < 0), so none is added (one-sided): S = 0, the step cannot be held, and the
+// worker is exhausted as it starts (10 s), as the held posture treats a non-positive strength.
 TEST(PhaseAndersonStrength, AStepWithoutStrengthExhaustsAtItsStart) {
   // The ankle dorsiflexed as far as the posture's range allows (20°), the trunk upright.
   const auto hold = [](double duration_s, double knee_deg) {
@@ -233,8 +241,8 @@ TEST(PhaseAndersonStrength, AStepWithoutStrengthExhaustsAtItsStart) {
   const std::vector<double> times = reporting_times(study.task);
   const PhaseFatigueEvaluator evaluator(study, model, times);
   ASSERT_EQ(times.size(), 4U);  // 0, 5, 10, 15 s
-  const WorkerDraws w = worker_of(models::Sex::male, 68.0, 1.75, 80.0, 0.0, 2.0);
-  EXPECT_LT(strength_from_model(w, 133.0 / kRadToDeg, 0.0), 0.0);
+  const WorkerDraws w = worker_of(models::Sex::male, 72.0, 1.75, 80.0, 0.0, 2.0);
+  EXPECT_EQ(strength_from_model(w, 133.0 / kRadToDeg, 0.0), 0.0);
   EXPECT_EQ(evaluator.relative_load(0, 1, w), std::numeric_limits<double>::infinity());
   const double f = evaluator.relative_load(0, 0, w);
   ASSERT_LT(f, 0.5);

@@ -28,6 +28,7 @@
 
 #include "models/anderson_2007_strength.hpp"
 #include "models/fatigue_model.hpp"
+#include "models/harbo_2012_strength.hpp"
 #include "models/published_strength_law.hpp"
 #include "models/three_compartment_parameters.hpp"
 #include "studies/input/reporting_times.hpp"
@@ -119,13 +120,17 @@ double torque_abs_nm(const PhaseTaskModel& model, std::size_t j, std::size_t s, 
 }
 
 // The model's own function: the action shortens when the anatomical rate is in its direction
-// (models::action_direction); the worker's strength is mean + z·SD of the active part plus the passive.
+// (models::action_direction); the worker's strength is mean + z·SD of the active part plus the passive,
+// bounded by Harbo 2012's prediction + 3 residual SDs.
 double strength_from_model(models::JointAction action, const WorkerDraws& w, double angle_rad,
                            double rate_rad_s) {
   const models::Anderson2007Strength s =
       models::anderson_2007_strength(action, w.sex, w.age_years, w.stature_m, w.mass_kg, angle_rad,
                                      models::action_direction(action) * rate_rad_s);
-  return s.active_mean_nm + w.strength_z[0] * s.active_sd_nm + s.passive_nm;
+  const models::HarboPrediction bound = models::harbo_2012_predict(
+      *models::harbo_2012_equation_for(action), w.sex, w.age_years, w.stature_m, w.mass_kg);
+  return std::min(s.active_mean_nm + w.strength_z[0] * s.active_sd_nm + s.passive_nm,
+                  bound.mean_nm + 3.0 * bound.sd_nm);
 }
 
 // The whole task's steps, cycle after cycle, with `load(s)` the relative load of cycle step s.
@@ -213,15 +218,15 @@ TEST(PhaseCompartmentAnderson, SquatMatchesTheExpandedReduction) {
   }
 }
 
-// Knee flexed 133° for a man of 68 (nearest group >65): beyond that group's active range (θ > c3 + π/(2·c2)
-// = 129.8°, Table 3, models/anderson_2007_strength.cpp) only the passive torque is left, which resists knee
-// extension, so S < 0 (tests/studies/pipeline/phase_anderson_strength_test.cpp): the worker cannot hold the
+// Knee flexed 133° for a man of 72 (the >65 group alone): beyond that group's active range (θ > c3 + π/(2·c2)
+// = 129.8°, Table 3, models/anderson_2007_strength.cpp) and its passive term resists knee extension, so none
+// is added and S = 0 (tests/studies/pipeline/phase_anderson_strength_test.cpp): the worker cannot hold the
 // 133° step and is exhausted as it starts. Before it, a hold at 40° of f = |τ|/S from the model's function:
 // c(t) = c* + (1 − c*)·e^{−R t}, c* = 1 − F·f/R (the reduction's closed form; F = 0.00755 s⁻¹, R = 0.00075
 // s⁻¹ for the trunk). Reported at t = 0, 2.5, …, 15 s; the probe at 10 s is the unholdable step's
 // start (the capacity there is reported, the last before exhaustion) and 12.5 s falls inside it.
 TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
-  const WorkerDraws w = worker_of(models::Sex::male, 68.0, 1.75, 80.0, 0.0);
+  const WorkerDraws w = worker_of(models::Sex::male, 72.0, 1.75, 80.0, 0.0);
   const models::ThreeCompartmentParameters p = trunk();
   for (const std::string fatigue_model : {"three_compartment", "three_compartment_r"}) {
     for (const std::string cycle : {"", "  cycle: {repeat: 4}\n"}) {
@@ -233,7 +238,7 @@ TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
       const PhaseCompartmentFatigueEvaluator evaluator(study, model, times);
       const std::string what = fatigue_model + (cycle.empty() ? " one cycle" : " four cycles");
       ASSERT_GE(times.size(), 7U) << what;
-      EXPECT_LT(strength_from_model(models::JointAction::knee_extension, w, 133.0 / kRadToDeg, 0.0), 0.0);
+      EXPECT_EQ(strength_from_model(models::JointAction::knee_extension, w, 133.0 / kRadToDeg, 0.0), 0.0);
       const double f = torque_abs_nm(model, 0, 0, w) /
                        strength_from_model(models::JointAction::knee_extension, w, 40.0 / kRadToDeg, 0.0);
       ASSERT_GT(f, 0.05) << what;
