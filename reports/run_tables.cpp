@@ -282,12 +282,10 @@ TableDocument run_document(const RunResult& result) {
   if (s.task.support == models::BodySupport::standing)
     doc.notes.push_back(
         "Support: standing. The feet carry the body's weight and the loads (ground reactions split between "
-        "the "
-        "feet by the lever rule sideways and halved otherwise, `models/ground_reaction.hpp`), so hip, knee "
-        "and "
-        "ankle torques are those of a standing person; whether the centre of pressure stays under the feet "
-        "is "
-        "not checked.");
+        "the feet by the lever rule sideways, the remaining couples in the proportion the body's weight is "
+        "shared, `models/ground_reaction.hpp`), so hip, knee and ankle torques are those of a standing "
+        "person; without external loads both centres of pressure lie under the body's centre of mass, with "
+        "loads that they stay under the feet is not checked.");
   const bool by_model = needs_general_fatigue_path(s);
   if (by_model) doc.notes.push_back(fatigue_line(s));
   doc.sections.push_back(met_section(result.grid, by_model));

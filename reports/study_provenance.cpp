@@ -144,9 +144,10 @@ std::vector<std::string> run_assumptions(const Study& s) {
                   "`models/joint_table.cpp`. ") +
       (s.task.support == models::BodySupport::standing
            ? "Gravity 9.81 m/s² along −Z; the body stands: the feet carry its weight and the loads, split "
-             "between the feet by the lever rule sideways and halved otherwise "
-             "(`models/ground_reaction.hpp`); "
-             "whether the centre of pressure stays under the feet is not checked."
+             "between the feet by the lever rule sideways, the remaining couples as the body's weight is "
+             "shared "
+             "(`models/ground_reaction.hpp`); with external loads, whether each centre of pressure stays "
+             "under its foot is not checked."
            : "Gravity 9.81 m/s² along −Z; the pelvis is fixed."));
   if (!s.population.male.fixed() || (s.population.female_fraction > 0.0 && !s.population.female.fixed()))
     out.emplace_back(fmt::format(

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <vector>
 
 #include "models/inverse_dynamics.hpp"
@@ -44,6 +45,86 @@ TEST(GroundReaction, VerticalLoadIsSplitByTheLeverRule) {
   const GroundReaction r = split_ground_reaction(force, moment, {0.0, -0.1, -0.9}, {0.0, 0.1, -0.9});
   EXPECT_NEAR(r.right.force_n.z(), 210.0, 1e-9);
   EXPECT_NEAR(r.left.force_n.z(), 390.0, 1e-9);
+}
+
+// The asymmetric stance worked by hand: 872 N of body weight at x̄ = 3 cm ahead of the feet's line and
+// y = −0.07339 m between feet centred at y = −0.1 (right) and +0.1 (left). Lever rule: the right foot carries
+// 872·(0.1 + 0.07339)/0.2 = 755.9804 N, the left 116.0196 N; the pitch moment about the feet's line is 872·0.03 =
+// 26.16 N·m. Shared as the weight (s = 756/872), the right foot's couple is 22.68 N·m and the left's 3.48
+// N·m: both centres of pressure 3 cm ahead of their foot's centre, under the centre of mass. Halving it put
+// the left one 13.08/116 = 11.28 cm ahead, off a foot 0.152·1.75 = 26.6 cm long centred on its contact point.
+TEST(GroundReaction, CouplesAreSharedAsTheBodyWeightIs) {
+  const Vector3d com{0.03, -0.07339, 0.0};
+  const Vector3d right{0.0, -0.1, -0.9};
+  const Vector3d left{0.0, 0.1, -0.9};
+  const Vector3d force{0.0, 0.0, 872.0};
+  const Vector3d moment = com.cross(force);
+  const double share = body_weight_share_right(com, right, left);
+  EXPECT_NEAR(share, 0.86695, 1e-12);  // (−0.07339 − 0.1)/(−0.2)
+  const GroundReaction r = split_ground_reaction(force, moment, right, left, share);
+  EXPECT_NEAR(r.right.force_n.z(), 755.9804, 1e-9);
+  EXPECT_NEAR(r.left.force_n.z(), 116.0196, 1e-9);
+  EXPECT_NEAR(std::abs(r.right.couple_nm.y()), 0.86695 * 26.16, 1e-9);
+  EXPECT_NEAR(std::abs(r.left.couple_nm.y()), 0.13305 * 26.16, 1e-9);
+  for (const FootReaction* foot : {&r.right, &r.left}) {
+    const Vector3d cop = centre_of_pressure(*foot);
+    EXPECT_NEAR(cop.x(), 0.03, 1e-12);
+    EXPECT_NEAR(cop.y(), foot->contact_world_m.y(), 1e-12);
+  }
+  // The former rule, halves: the left centre of pressure 11.28 cm ahead of its centre.
+  const GroundReaction halves = split_ground_reaction(force, moment, right, left, 0.5);
+  EXPECT_NEAR(centre_of_pressure(halves.left).x(), 13.08 / 116.0196, 1e-9);
+  // Weight share: clamped to the feet, half when they are not apart.
+  EXPECT_EQ(body_weight_share_right({0.0, -0.5, 0.0}, right, left), 1.0);
+  EXPECT_EQ(body_weight_share_right({0.0, 0.5, 0.0}, right, left), 0.0);
+  EXPECT_EQ(body_weight_share_right(com, right, right), 0.5);
+}
+
+// Asymmetric stances of the whole body (leaning over the right leg, trunk flexed forward, an arm out), no
+// external load: each foot's centre of pressure lies on its foot, 0.152 H long and 0.055 H wide (Drillis &
+// Contini's fractions, docs/sources.md), centred on its contact point; both lie the same distance ahead as
+// the whole body's centre of mass; the body balances (force and moment) to 1e-10 of its weight.
+TEST(StandingSupport, AsymmetricStancesKeepEachCentreOfPressureOnItsFoot) {
+  const double h = 1.75;
+  const BodyModel body = BodyModel::build({h, 89.0});
+  for (const double lean_deg : {-25.0, 12.0, 25.0}) {
+    JointVector angle = JointVector::Zero();
+    angle(joint_index("lumbar_lateral_bending")) = lean_deg * testing::kRadPerDeg;
+    angle(joint_index("thoracic_flexion")) = 15.0 * testing::kRadPerDeg;
+    angle(joint_index("right_shoulder_abduction")) = 80.0 * testing::kRadPerDeg;
+    angle(joint_index("right_hip_abduction")) = 8.0 * testing::kRadPerDeg;
+    const JointVector q = q_from_anatomical(angle);
+    InverseDynamicsWorkspace ws(body);
+    const JointVector zero = JointVector::Zero();
+    inverse_dynamics(body, q, zero, zero, {}, ws, kGravityWorld, BodySupport::standing);
+    const GroundReaction& r = ws.ground_reaction();
+    const double weight = body.total_mass_kg() * kGravity_m_s2;
+    EXPECT_NEAR(r.right.force_n.z() + r.left.force_n.z(), weight, 1e-9 * weight);
+    EXPECT_GT(std::abs(r.right.force_n.z() - r.left.force_n.z()), 0.1 * weight) << lean_deg;  // asymmetric
+    const Vector3d cop_right = centre_of_pressure(r.right);
+    const Vector3d cop_left = centre_of_pressure(r.left);
+    for (const FootReaction* foot : {&r.right, &r.left}) {
+      const Vector3d offset = centre_of_pressure(*foot) - foot->contact_world_m;
+      EXPECT_LE(std::abs(offset.x()), 0.5 * 0.152 * h) << lean_deg;
+      EXPECT_LE(std::abs(offset.y()), 0.5 * 0.055 * h) << lean_deg;
+    }
+    EXPECT_NEAR((cop_right - r.right.contact_world_m).x(), (cop_left - r.left.contact_world_m).x(), 1e-12);
+    // Whole body: weights and ground reactions balance about the origin.
+    const FramePoses poses = forward_kinematics(body, q);
+    Vector3d force = Vector3d::Zero();
+    Vector3d moment = Vector3d::Zero();
+    for (const Segment& s : body.segments()) {
+      const Vector3d at = world_position(poses, testing::segment_com(body, s));
+      force += s.mass_kg * kGravityWorld;
+      moment += at.cross(s.mass_kg * kGravityWorld);
+    }
+    for (const FootReaction* foot : {&r.right, &r.left}) {
+      force += foot->force_n;
+      moment += foot->contact_world_m.cross(foot->force_n) + foot->couple_nm;
+    }
+    EXPECT_NEAR(force.norm(), 0.0, 1e-10 * weight);
+    EXPECT_NEAR(moment.norm(), 0.0, 1e-10 * weight);
+  }
 }
 
 // Whole-body balance: gravity of every segment, the loads and both ground reactions sum to zero, force and
