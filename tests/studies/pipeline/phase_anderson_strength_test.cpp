@@ -118,8 +118,8 @@ double strength_from_model(const WorkerDraws& w, double angle_rad, double rate_r
 //     v(1) = (2·1.518·3.954 + (3.954 − 3·1.518)) / (2·1.518·3.954 + (2·3.954 − 4·1.518)) = 0.8239928
 //     → 179.79526 N·m
 //   passive: none (b2 < 0 resists knee extension; one-sided, models/anderson_2007_strength.hpp)
-//   S = (1 − w)·192.99777 + w·179.79526 = 186.65371 N·m, below the bound (Harbo isometric knee extension
-//   −107.9 − 1.4·40 + 158·1.75 + 1.75·75 + 3·46.7 = 383.95 N·m)
+//   S = (1 − w)·192.99777 + w·179.79526 = 186.65370 N·m (θ = π/3 exactly), below the bound (Harbo isometric
+//   knee extension −107.9 − 1.4·40 + 158·1.75 + 1.75·75 + 3·46.7 = 383.95 N·m)
 TEST(PhaseAndersonStrength, OneStepByHand) {
   const std::string clip = clip_file("ergopop_anderson_ramp.csv", 21, [](double t) {
     return 60.0 + kRadToDeg * (0.2 - t);  // −1 rad/s, 60° at t = 0.2 s (frame 10)
@@ -129,7 +129,7 @@ TEST(PhaseAndersonStrength, OneStepByHand) {
   const PhaseTaskModel model(study);
   ASSERT_NE(model.step_strength(0), nullptr);
   const WorkerDraws w = worker_of(models::Sex::male, 40.0, 1.75, 75.0, 0.5, 1.0);
-  const double hand_nm = 186.65370601;
+  const double hand_nm = 186.65370454;
   const WorkerStepStrength strength = model.step_strength(0)->worker(
       model.strengths().joints()[0].published_law[0], w.sex, w.age_years, w.stature_m, w.mass_kg, 0.5);
   EXPECT_NEAR(strength.strength_nm(10), hand_nm, 1e-9 * hand_nm);

@@ -87,13 +87,15 @@ std::string joint(const std::string& label, const std::string& body_joint, const
          "}\n    fatigue_model: " + fatigue_model + "\n";
 }
 
-Study study_of(const std::string& task, const std::string& joints, int workers = 10) {
+Study study_of(const std::string& task, const std::string& joints, int workers = 10, int max_age = 70) {
+  const std::string ages = std::to_string(max_age);
   return parse_study("name: t\ntask:\n  support: standing\n" + task + R"(population:
   female_fraction: 0.5
   reference_body: {stature_m: 1.759, mass_kg: 78.9}
   male: {set: 3dsspp_2016}
   female: {set: 3dsspp_2016}
-  age_years: {male: {min: 20, max: 70}, female: {min: 20, max: 70}}
+  age_years: {male: {min: 20, max: )" +
+                         ages + "}, female: {min: 20, max: " + ages + R"(}}
 joints:
 )" + joints +
                          "workers: " + std::to_string(workers) + "\nseed: 3\n",
@@ -278,18 +280,19 @@ TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
   }
 }
 
-// The squat, a 3 s hold of the knees at 133° (unholdable for the oldest men: S ≤ 0, f = ∞ in their lanes)
-// and a 2 s rest over 1200 s, 256 workers aged 20–70: the eight-lane route bitwise as the per-worker one,
-// without allocation, and its count of the capable per loaded step equal to the number of workers whose
-// relative load at that step (PhaseFatigueEvaluator::relative_load, the Ma kernel's reading of the same
-// strength) is below 1.
+// The squat, a 3 s hold of the knees at 133° (unholdable for men over 70, the >65 group alone: its active
+// range ends at 129.8°, Table 3, and its passive term resists, so S = 0, f = ∞ in their lanes) and a 2 s rest
+// over 1200 s, 256 workers aged 20–85: the eight-lane route bitwise as the per-worker one, without
+// allocation, and its count of the capable per loaded step equal to the number of workers whose relative load
+// at that step (PhaseFatigueEvaluator::relative_load, the Ma kernel's reading of the same strength) is
+// below 1.
 TEST(PhaseCompartmentAnderson, BatchSameBitsAsPerWorkerAndCapableByEachStepsStrength) {
   const Study study =
       study_of("  reporting_interval_s: 7\n  phases:\n    - motion: {file: " + squat_clip() + "}\n" +
                    knee_hold(3, 133) + "    - rest: {duration_s: 2}\n  cycle: {shift_s: 1200}\n",
                joint("hip", "right_hip_flexion", "hip_extension", "three_compartment") +
                    joint("knee", "right_knee_flexion", "knee_extension", "three_compartment_r"),
-               256);
+               256, 85);
   const PhaseTaskModel model(study);
   const std::vector<double> times = reporting_times(study.task);
   const PhaseCompartmentFatigueEvaluator evaluator(study, model, times);
@@ -335,8 +338,8 @@ TEST(PhaseCompartmentAnderson, BatchSameBitsAsPerWorkerAndCapableByEachStepsStre
       }
     }
     EXPECT_EQ(capable, want_capable) << j;
-    // Both outcomes at the hip (9 of 256 exhausted); at the knee every worker is exhausted, some of them
-    // (25) by the step they cannot hold.
+    // Both outcomes at the hip (more than 5 of 256 exhausted); at the knee every worker is exhausted, the men
+    // over 70 among them by the step they cannot hold.
     if (j == 0) {
       EXPECT_GT(exhausted, 5);
       EXPECT_GT(sustained, 100);
