@@ -26,13 +26,18 @@ TEST(StrengthCommand, JsonNamesActionsWithUnitsAndHandCheckedValues) {
   // Harbo isokinetic knee extension: the article's worked example, 198 N·m; isometric at 70°, by hand
   // −107.9 − 1.40·40 + 158·1.80 + 1.75·80 = 260.5 N·m.
   EXPECT_NEAR(knee[1]["mean_nm"].get<double>(), 198.0, 1e-9);
-  EXPECT_NEAR(knee[2]["mean_nm"].get<double>(), 260.5, 1e-9);
+  // (mean of the law floored at 0: 5.6 SDs above 0, within 1e-6 N·m of the normal law's)
+  EXPECT_NEAR(knee[2]["mean_nm"].get<double>(), 260.5, 1e-6);
   EXPECT_NEAR(knee[2]["p95_nm"].get<double>(), 260.5 + 1.6448536 * 46.7, 1e-4);
   EXPECT_TRUE(knee[2]["inside_sample"].get<bool>());
-  // Anderson at 40 years (young-group shape): active = c1(40)·m·g·h·cos(c2(θ − c3)),
-  // c1(40) = 0.163 + (40 − 21.5)/38.5·(0.156 − 0.163), c2 = 1.258, c3 = 1.133 (Table 3, knee extension, men).
-  const double c1 = 0.163 + (40.0 - 21.5) / 38.5 * (0.156 - 0.163);
-  const double active = c1 * 80 * 9.81 * 1.80 * std::cos(1.258 * (70.0 * M_PI / 180.0 - 1.133));
+  // Anderson at 40 years, the groups 18–25 and 55–65 mixed with weight w = (40 − 21.5)/38.5 on 55–65:
+  // active = Σ w_g·c1_g·m·g·h·cos(c2_g(θ − c3_g)), c1, c2, c3 = 0.163, 1.258, 1.133 and 0.156, 1.225, 1.173
+  // (Table 3, knee extension, men).
+  const double w = (40.0 - 21.5) / 38.5;
+  const double theta = 70.0 * M_PI / 180.0;
+  const double active =
+      80 * 9.81 * 1.80 *
+      ((1.0 - w) * 0.163 * std::cos(1.258 * (theta - 1.133)) + w * 0.156 * std::cos(1.225 * (theta - 1.173)));
   EXPECT_NEAR(knee[0]["active_mean_nm"].get<double>(), active, 1e-9);
   EXPECT_TRUE(doc["actions"].contains("ankle_plantarflexion"));
   EXPECT_FALSE(doc["actions"].contains("shoulder_flexion"));  // no published source

@@ -4,10 +4,12 @@
 // route), the ages lie in the study's ranges, and the calibrated drilling study draws no age.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "models/anderson_2007_strength.hpp"
+#include "models/harbo_2012_strength.hpp"
 #include "models/joint_table.hpp"
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/static_task_model.hpp"
@@ -37,8 +39,12 @@ TEST(PublishedStrengthPipeline, WorkerStrengthIsTheModelsForThatWorker) {
       const double angle = joint.label == "knee" ? knee_rad : 0.0;
       const models::Anderson2007Strength s =
           models::anderson_2007_strength(action, w.sex, w.age_years, w.stature_m, w.mass_kg, angle, 0.0);
+      // Bounded by Harbo 2012's prediction + 3 residual SDs (models/published_strength_law.hpp).
+      const models::HarboPrediction bound = models::harbo_2012_predict(
+          *models::harbo_2012_equation_for(action), w.sex, w.age_years, w.stature_m, w.mass_kg);
       const double strength =
-          std::max(0.0, s.total_mean_nm() + w.strength_z[joint.action_slot] * s.active_sd_nm);
+          std::min(bound.mean_nm + 3.0 * bound.sd_nm,
+                   std::max(0.0, s.total_mean_nm() + w.strength_z[joint.action_slot] * s.active_sd_nm));
       const double expected = std::abs(joint.torque_nm(w.stature_m, w.mass_kg)) / strength;
       EXPECT_NEAR(relative_load(joint, w), expected, 1e-12 * expected) << joint.label << " worker " << i;
     }
