@@ -21,8 +21,8 @@
 //      vertical force, so both centres of pressure lie the same distance ahead of their foot's centre as
 //      the whole body's does ahead of the feet's line: on the feet whenever the whole body's is. Halving
 //      the couple instead (the former rule) put the lightly loaded foot's centre of pressure off the foot in
-//      an asymmetric stance (756 N on one foot, 116 N on the other: 11 cm behind its centre for 3 cm of
-//      whole-body offset).
+//      an asymmetric stance (756 N on one foot, 116 N on the other: 11 cm from its centre for 3 cm of
+//      whole-body offset, 19 cm, beyond the toe, for 5 cm).
 // Every step is linear in (F, M_O) with coefficients set by the contact points and the posture's mass
 // distribution alone (s depends on where the segments are, not on the worker's mass, stature or loads), so
 // the torques stay in the static basis's family τ = H(M a + b) + c and the dynamic basis's d terms

@@ -49,10 +49,12 @@ TEST(GroundReaction, VerticalLoadIsSplitByTheLeverRule) {
 
 // The asymmetric stance worked by hand: 872 N of body weight at x̄ = 3 cm ahead of the feet's line and
 // y = −0.07339 m between feet centred at y = −0.1 (right) and +0.1 (left). Lever rule: the right foot carries
-// 872·(0.1 + 0.07339)/0.2 = 755.9804 N, the left 116.0196 N; the pitch moment about the feet's line is 872·0.03 =
-// 26.16 N·m. Shared as the weight (s = 756/872), the right foot's couple is 22.68 N·m and the left's 3.48
-// N·m: both centres of pressure 3 cm ahead of their foot's centre, under the centre of mass. Halving it put
-// the left one 13.08/116 = 11.28 cm ahead, off a foot 0.152·1.75 = 26.6 cm long centred on its contact point.
+// 872·(0.1 + 0.07339)/0.2 = 755.9804 N, the left 116.0196 N; the pitch moment about the feet's line is
+// 872·0.03 = 26.16 N·m. Shared as the weight (s = 756/872), the right foot's couple is 22.68 N·m and the
+// left's 3.48 N·m: both centres of pressure 3 cm ahead of their foot's centre, under the centre of mass.
+// Halving it put the left one 13.08/116 = 11.28 cm ahead of its centre (the right one 1.7 cm): not under the
+// body, and 2 cm from the toe of a foot 0.152·1.75 = 26.6 cm long; with 5 cm of whole-body offset, 18.8 cm,
+// off the foot.
 TEST(GroundReaction, CouplesAreSharedAsTheBodyWeightIs) {
   const Vector3d com{0.03, -0.07339, 0.0};
   const Vector3d right{0.0, -0.1, -0.9};
