@@ -28,6 +28,7 @@
 
 #include "models/anderson_2007_strength.hpp"
 #include "models/fatigue_model.hpp"
+#include "models/harbo_2012_strength.hpp"
 #include "models/published_strength_law.hpp"
 #include "models/three_compartment_parameters.hpp"
 #include "studies/input/reporting_times.hpp"
@@ -86,13 +87,15 @@ std::string joint(const std::string& label, const std::string& body_joint, const
          "}\n    fatigue_model: " + fatigue_model + "\n";
 }
 
-Study study_of(const std::string& task, const std::string& joints, int workers = 10) {
+Study study_of(const std::string& task, const std::string& joints, int workers = 10, int max_age = 70) {
+  const std::string ages = std::to_string(max_age);
   return parse_study("name: t\ntask:\n  support: standing\n" + task + R"(population:
   female_fraction: 0.5
   reference_body: {stature_m: 1.759, mass_kg: 78.9}
   male: {set: 3dsspp_2016}
   female: {set: 3dsspp_2016}
-  age_years: {male: {min: 20, max: 70}, female: {min: 20, max: 70}}
+  age_years: {male: {min: 20, max: )" +
+                         ages + "}, female: {min: 20, max: " + ages + R"(}}
 joints:
 )" + joints +
                          "workers: " + std::to_string(workers) + "\nseed: 3\n",
@@ -119,13 +122,17 @@ double torque_abs_nm(const PhaseTaskModel& model, std::size_t j, std::size_t s, 
 }
 
 // The model's own function: the action shortens when the anatomical rate is in its direction
-// (models::action_direction); the worker's strength is mean + z·SD of the active part plus the passive.
+// (models::action_direction); the worker's strength is mean + z·SD of the active part plus the passive,
+// bounded by Harbo 2012's prediction + 3 residual SDs.
 double strength_from_model(models::JointAction action, const WorkerDraws& w, double angle_rad,
                            double rate_rad_s) {
   const models::Anderson2007Strength s =
       models::anderson_2007_strength(action, w.sex, w.age_years, w.stature_m, w.mass_kg, angle_rad,
                                      models::action_direction(action) * rate_rad_s);
-  return s.active_mean_nm + w.strength_z[0] * s.active_sd_nm + s.passive_nm;
+  const models::HarboPrediction bound = models::harbo_2012_predict(
+      *models::harbo_2012_equation_for(action), w.sex, w.age_years, w.stature_m, w.mass_kg);
+  return std::min(s.active_mean_nm + w.strength_z[0] * s.active_sd_nm + s.passive_nm,
+                  bound.mean_nm + 3.0 * bound.sd_nm);
 }
 
 // The whole task's steps, cycle after cycle, with `load(s)` the relative load of cycle step s.
@@ -213,15 +220,15 @@ TEST(PhaseCompartmentAnderson, SquatMatchesTheExpandedReduction) {
   }
 }
 
-// Knee flexed 133° for a man of 68 (nearest group >65): beyond that group's active range (θ > c3 + π/(2·c2)
-// = 129.8°, Table 3, models/anderson_2007_strength.cpp) only the passive torque is left, which resists knee
-// extension, so S < 0 (tests/studies/pipeline/phase_anderson_strength_test.cpp): the worker cannot hold the
+// Knee flexed 133° for a man of 72 (the >65 group alone): beyond that group's active range (θ > c3 + π/(2·c2)
+// = 129.8°, Table 3, models/anderson_2007_strength.cpp) and its passive term resists knee extension, so none
+// is added and S = 0 (tests/studies/pipeline/phase_anderson_strength_test.cpp): the worker cannot hold the
 // 133° step and is exhausted as it starts. Before it, a hold at 40° of f = |τ|/S from the model's function:
 // c(t) = c* + (1 − c*)·e^{−R t}, c* = 1 − F·f/R (the reduction's closed form; F = 0.00755 s⁻¹, R = 0.00075
 // s⁻¹ for the trunk). Reported at t = 0, 2.5, …, 15 s; the probe at 10 s is the unholdable step's
 // start (the capacity there is reported, the last before exhaustion) and 12.5 s falls inside it.
 TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
-  const WorkerDraws w = worker_of(models::Sex::male, 68.0, 1.75, 80.0, 0.0);
+  const WorkerDraws w = worker_of(models::Sex::male, 72.0, 1.75, 80.0, 0.0);
   const models::ThreeCompartmentParameters p = trunk();
   for (const std::string fatigue_model : {"three_compartment", "three_compartment_r"}) {
     for (const std::string cycle : {"", "  cycle: {repeat: 4}\n"}) {
@@ -233,7 +240,7 @@ TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
       const PhaseCompartmentFatigueEvaluator evaluator(study, model, times);
       const std::string what = fatigue_model + (cycle.empty() ? " one cycle" : " four cycles");
       ASSERT_GE(times.size(), 7U) << what;
-      EXPECT_LT(strength_from_model(models::JointAction::knee_extension, w, 133.0 / kRadToDeg, 0.0), 0.0);
+      EXPECT_EQ(strength_from_model(models::JointAction::knee_extension, w, 133.0 / kRadToDeg, 0.0), 0.0);
       const double f = torque_abs_nm(model, 0, 0, w) /
                        strength_from_model(models::JointAction::knee_extension, w, 40.0 / kRadToDeg, 0.0);
       ASSERT_GT(f, 0.05) << what;
@@ -273,18 +280,19 @@ TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
   }
 }
 
-// The squat, a 3 s hold of the knees at 133° (unholdable for the oldest men: S ≤ 0, f = ∞ in their lanes)
-// and a 2 s rest over 1200 s, 256 workers aged 20–70: the eight-lane route bitwise as the per-worker one,
-// without allocation, and its count of the capable per loaded step equal to the number of workers whose
-// relative load at that step (PhaseFatigueEvaluator::relative_load, the Ma kernel's reading of the same
-// strength) is below 1.
+// The squat, a 3 s hold of the knees at 133° (unholdable for men over 70, the >65 group alone: its active
+// range ends at 129.8°, Table 3, and its passive term resists, so S = 0, f = ∞ in their lanes) and a 2 s rest
+// over 1200 s, 256 workers aged 20–85: the eight-lane route bitwise as the per-worker one, without
+// allocation, and its count of the capable per loaded step equal to the number of workers whose relative load
+// at that step (PhaseFatigueEvaluator::relative_load, the Ma kernel's reading of the same strength) is
+// below 1.
 TEST(PhaseCompartmentAnderson, BatchSameBitsAsPerWorkerAndCapableByEachStepsStrength) {
   const Study study =
       study_of("  reporting_interval_s: 7\n  phases:\n    - motion: {file: " + squat_clip() + "}\n" +
                    knee_hold(3, 133) + "    - rest: {duration_s: 2}\n  cycle: {shift_s: 1200}\n",
                joint("hip", "right_hip_flexion", "hip_extension", "three_compartment") +
                    joint("knee", "right_knee_flexion", "knee_extension", "three_compartment_r"),
-               256);
+               256, 85);
   const PhaseTaskModel model(study);
   const std::vector<double> times = reporting_times(study.task);
   const PhaseCompartmentFatigueEvaluator evaluator(study, model, times);
@@ -330,8 +338,8 @@ TEST(PhaseCompartmentAnderson, BatchSameBitsAsPerWorkerAndCapableByEachStepsStre
       }
     }
     EXPECT_EQ(capable, want_capable) << j;
-    // Both outcomes at the hip (9 of 256 exhausted); at the knee every worker is exhausted, some of them
-    // (25) by the step they cannot hold.
+    // Both outcomes at the hip (more than 5 of 256 exhausted); at the knee every worker is exhausted, the men
+    // over 70 among them by the step they cannot hold.
     if (j == 0) {
       EXPECT_GT(exhausted, 5);
       EXPECT_GT(sustained, 100);
