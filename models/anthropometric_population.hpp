@@ -102,8 +102,11 @@ struct ReferenceBody {
   double stature_m;
   double mass_kg;
 };
-inline constexpr ReferenceBody kProjectReferenceMale{k3dssppLegacyNhanes.male.stature_m.p50,
-                                                     k3dssppLegacyNhanes.male.mass_kg.p50};
+// 1.759 m as the shipped studies write it (reference_body): from_cm(175.9) is 1.7590000000000001, one ulp
+// away, which the defaults of `ergopop body`, `strength` and `torques` would otherwise print and use.
+inline constexpr ReferenceBody kProjectReferenceMale{1.759, k3dssppLegacyNhanes.male.mass_kg.p50};
+static_assert(kProjectReferenceMale.stature_m - k3dssppLegacyNhanes.male.stature_m.p50 < 1e-12 &&
+              k3dssppLegacyNhanes.male.stature_m.p50 - kProjectReferenceMale.stature_m < 1e-12);
 
 // Normal law matching a percentile triple as 3DSSPP does: mean = 50th percentile,
 // SD = (95th − 5th) / (2·z₀.₉₅).

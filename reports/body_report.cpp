@@ -16,6 +16,10 @@ using namespace studies;  // the results this layer renders
 namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+// An angle read in degrees and stored in radians comes back a few ulps off (30° as 29.999999999999996):
+// rounded to 10⁻⁹°, far below any posture's precision, it prints as the posture file wrote it.
+double degrees_as_written(double radians) { return std::round(radians * kDegPerRad * 1e9) / 1e9; }
 constexpr int kJsonIndent = 2;
 // The table prints round-off (|x| < 1e-9, e.g. 1e-17 m off an axis) as 0 rather than "-0.0000"; the JSON
 // keeps the computed values.
@@ -152,7 +156,7 @@ std::string render_body_json(const models::BodyModel& body, const std::optional<
                                     {"lower_deg", row.lower_deg},
                                     {"upper_deg", row.upper_deg}};
     if (torque) {
-      joint["angle_deg"] = state->angle_rad(j) * kDegPerRad;
+      joint["angle_deg"] = degrees_as_written(state->angle_rad(j));
       joint["torque_nm"] = (*torque)(j);
     }
     joints.push_back(joint);

@@ -7,6 +7,7 @@
 
 #include "reports/percentile_names.hpp"
 #include "reports/run_report.hpp"
+#include "reports/study_json.hpp"
 #include "reports/table_formats.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 
@@ -18,8 +19,13 @@ namespace {
 
 std::string sigma_name(const char* symbol, double k) { return fmt::format("{}{:+g}sd", symbol, k); }
 
-// Shortest text that reads back to the same double; empty for a value that does not exist.
-std::string value_text(double v) { return std::isfinite(v) ? fmt::format("{}", v) : (v > 0 ? "inf" : ""); }
+// Shortest text that reads back to the same double; "not_exhausted" for an endless time (studies/SCHEMA.md,
+// "The JSON result"); empty for a value that does not exist.
+std::string value_text(double v) {
+  return std::isfinite(v) ? fmt::format("{}", v) : (v > 0 ? std::string(kNotExhaustedJson) : "");
+}
+// An HS(t) percentile: NaN is an exhausted one (studies/runs/exhausted_percentiles.hpp).
+std::string capacity_text(double v) { return std::isnan(v) ? std::string(kExhaustedJson) : value_text(v); }
 
 class CsvWriter {
  public:
@@ -47,7 +53,7 @@ void grid_rows(CsvWriter& csv, const PercentileGrid& grid) {
       for (std::size_t r = 0; r < j.reduction_at_end.size(); ++r) {
         const std::string row = sigma_name("m", grid.reduction_resistance_sigmas[r]);
         const auto& cell = j.reduction_at_end[r][c];
-        csv.add("grid.reduction_at_end", j.label, row, col, cell ? value_text(*cell) : "");
+        csv.add("grid.reduction_at_end", j.label, row, col, cell ? value_text(*cell) : kExhaustedJson);
         csv.add("grid.reduction_if_held", j.label, row, col, value_text(j.reduction_if_held[r][c]));
       }
     }
@@ -82,7 +88,7 @@ void population_rows(CsvWriter& csv, const PopulationSummary& p) {
       csv.add("population.fraction_exhausted", j.label, "", time, value_text(j.fraction_exhausted[t]));
       for (std::size_t i = 0; i < engine::kReportPercentiles.size(); ++i)
         csv.add("population.normalized_strength", j.label, percentile_key(i), time,
-                value_text(j.normalized_strength[t][i]));
+                capacity_text(j.normalized_strength[t][i]));
     }
   }
 }

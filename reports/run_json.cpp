@@ -1,7 +1,7 @@
 // JSON rendering of a run; the schema is documented in studies/SCHEMA.md.
-#include <nlohmann/json.hpp>
+#include <cmath>
 
-#include <ergopop/version.hpp>
+#include <nlohmann/json.hpp>
 
 #include "reports/percentile_names.hpp"
 #include "reports/run_report.hpp"
@@ -15,8 +15,12 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// JSON has no infinity: an endless MET (zero load) is written as null.
-Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+// JSON has no infinity or NaN (studies/SCHEMA.md, "The JSON result"): an endless MET (zero load) is written
+// "not_exhausted", an exhausted HS(t) percentile (NaN, studies/runs/exhausted_percentiles.hpp) "exhausted".
+Json number(double value) {
+  if (std::isnan(value)) return kExhaustedJson;
+  return std::isfinite(value) ? Json(value) : Json(kNotExhaustedJson);
+}
 
 Json distribution_json(const DistributionSummary& d) {
   Json out = {{"count", d.count}};
@@ -46,7 +50,8 @@ Json grid_json(const PercentileGrid& grid) {
     Json rows = Json::array();
     for (const auto& row : j.reduction_at_end) {
       Json cells = Json::array();
-      for (const auto& cell : row) cells.push_back(cell ? Json(*cell) : Json(nullptr));
+      // No value: the worker of that cell is exhausted before the end of the task.
+      for (const auto& cell : row) cells.push_back(cell ? Json(*cell) : Json(kExhaustedJson));
       rows.push_back(cells);
     }
     reduction[j.label] = rows;
@@ -87,14 +92,10 @@ Json population_json(const PopulationSummary& p) {
 }  // namespace
 
 std::string render_json(const RunResult& result) {
-  Json out = {{"ergopop_version", kVersion},
-              {"ergopop_source_commit", kSourceCommit},
-              {"seed", result.study.seed},
-              {"workers", result.study.workers},
-              {"study", study_to_json(result.study)},
-              {"strength_provenance", result.strength_provenance},
-              {"grid", grid_json(result.grid)},
-              {"population", population_json(result.population)}};
+  Json out = result_header(result.study);
+  out["strength_provenance"] = result.strength_provenance;
+  out["grid"] = grid_json(result.grid);
+  out["population"] = population_json(result.population);
   // Only for published strengths (studies/runs/percent_capable.hpp): calibrated studies' JSON is unchanged.
   if (!result.capable.empty()) {
     Json capable = Json::object();

@@ -3,8 +3,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "reports/program_version.hpp"
 #include "reports/run_tables.hpp"
+#include "reports/study_json.hpp"
 #include "reports/table_formats.hpp"
 
 namespace ergopop::reports {
@@ -20,24 +20,22 @@ OutputFormat parse_output_format(std::string_view name) {
 
 std::string render(const studies::RunResult& result, OutputFormat format) {
   // A task of phases has its own tables (reports/shift_tables.hpp): CSV is each table after a line naming
-  // it, JSON an object of the tables by id.
+  // it; JSON begins as every run's (the study echo, seed, workers, program) and holds the tables by id.
   if (result.shift && format != OutputFormat::markdown) {
     const TableDocument doc = run_document(result);
-    std::string text = format == OutputFormat::json ? "{\n" : "";
-    bool first = true;
+    if (format == OutputFormat::json) {
+      nlohmann::ordered_json out = result_header(result.study);
+      out["strength_provenance"] = result.strength_provenance;
+      for (const TableSection& section : doc.sections)
+        for (const Table& table : section.tables) out[table.id] = json_table_value(table);
+      return out.dump(2) + "\n";
+    }
+    std::string text;
     for (const TableSection& section : doc.sections)
       for (const Table& table : section.tables) {
-        if (format == OutputFormat::csv) {
-          if (!first) text += '\n';
-          text.append("# ").append(table.id).append("\n").append(csv_table(table));
-        } else {
-          if (!first) text += ",\n";
-          text.append("\"").append(table.id).append("\": ").append(json_table(table));
-        }
-        first = false;
+        if (!text.empty()) text += '\n';
+        text.append("# ").append(table.id).append("\n").append(csv_table(table));
       }
-    if (format == OutputFormat::json)
-      text.append(",\n\"program\": \"").append(program_version_line()).append("\"\n}\n");
     return text;
   }
   switch (format) {

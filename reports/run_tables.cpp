@@ -10,6 +10,7 @@
 #include "reports/percentile_names.hpp"
 #include "reports/program_version.hpp"
 #include "reports/shift_tables.hpp"
+#include "reports/study_json.hpp"
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/pipeline/task_load_history.hpp"
 
@@ -41,7 +42,10 @@ std::string percent(double fraction) { return fmt::format("{:.1f} %", 100.0 * fr
 
 std::string seconds(double s) { return std::isfinite(s) ? fmt::format("{:.4g}", s) : "∞"; }
 
-Cell seconds_cell(double s) { return Cell::number(s, seconds(s)); }
+// ∞ (not exhausted within the horizon, or an endless MET) is "not_exhausted" in CSV and JSON.
+Cell seconds_cell(double s) {
+  return std::isfinite(s) ? Cell::number(s, seconds(s)) : Cell::label(seconds(s), kNotExhaustedJson);
+}
 Cell percent_cell(double fraction) { return Cell::number(fraction, percent(fraction)); }
 
 std::vector<Column> strength_columns(const PercentileGrid& grid, std::string corner, std::string corner_key) {
@@ -133,8 +137,9 @@ TableSection reduction_section(const PercentileGrid& grid, bool by_model) {
       for (std::size_t c = 0; c < j.reduction_at_end[r].size(); ++c) {
         const auto& cell = j.reduction_at_end[r][c];
         row.push_back(cell ? percent_cell(*cell)
-                           : Cell::missing(fmt::format("fails at {} s ({})", seconds(j.reduction_met_s[r][c]),
-                                                       percent(j.reduction_if_held[r][c])))
+                           : Cell::label(fmt::format("fails at {} s ({})", seconds(j.reduction_met_s[r][c]),
+                                                     percent(j.reduction_if_held[r][c])),
+                                         kExhaustedJson)
                                  .flag());
       }
       t.add_row(std::move(row), "fraction");
@@ -153,7 +158,9 @@ TableSection population_section(const PopulationSummary& p, double duration_s, b
   section.notes.push_back(
       "Exhausted workers are reported as exhausted, never as a strength: a worker exhausted by t ranks below "
       "every HS(t)/HS_max, and a percentile whose type-7 lower rank falls among them reads \"exhausted\" "
-      "(JSON null); otherwise it is the type-7 HS(t) at that rank.");
+      "(CSV and JSON `exhausted`); otherwise it is the type-7 HS(t) at that rank. Exhaustion is absorbing: a "
+      "worker exhausted by t counts as exhausted at every later time, the rests of a schedule included "
+      "(ma_recovery recovers only the workers not yet exhausted).");
   for (const JointPopulation& j : p.joints) {
     Table t{fmt::format("population.{}", j.label),
             j.label,
@@ -189,7 +196,7 @@ TableSection population_section(const PopulationSummary& p, double duration_s, b
                             Cell::empty(), Cell::empty(), Cell::empty()};
       // NaN: the percentile falls among the exhausted (studies/runs/exhausted_percentiles.hpp).
       for (double v : j.normalized_strength[time])
-        row.push_back(std::isnan(v) ? Cell::missing("exhausted") : percent_cell(v));
+        row.push_back(std::isnan(v) ? Cell::label("exhausted", kExhaustedJson) : percent_cell(v));
       t.add_row(std::move(row), "fraction");
     }
     section.tables.push_back(std::move(t));

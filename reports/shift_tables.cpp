@@ -8,6 +8,7 @@
 #include "models/three_compartment_model.hpp"
 #include "reports/percentile_names.hpp"
 #include "reports/program_version.hpp"
+#include "reports/study_json.hpp"
 #include "studies/pipeline/phase_compartment_fatigue.hpp"
 
 namespace ergopop::reports {
@@ -16,17 +17,22 @@ using namespace studies;  // the results this layer renders
 
 namespace {
 
-std::string seconds(double s) { return std::isfinite(s) ? fmt::format("{:.5g}", s) : "∞"; }
-Cell seconds_cell(double s) { return Cell::number(s, seconds(s)); }
+// A time or cycle of exhaustion that is ∞, not reached within the task: "∞" to a reader, "not_exhausted" in
+// CSV and JSON (studies/SCHEMA.md, "The JSON result"), never a number nor the "exhausted" of a capacity.
+Cell not_exhausted_cell() { return Cell::label("∞", kNotExhaustedJson); }
+Cell seconds_cell(double s) {
+  return std::isfinite(s) ? Cell::number(s, fmt::format("{:.5g}", s)) : not_exhausted_cell();
+}
 Cell percent_cell(double fraction) {
   return Cell::number(fraction, fmt::format("{:.1f} %", 100.0 * fraction));
 }
-// A capacity percentile: NaN is an exhausted percentile (shift_summary.hpp), never a strength.
+// A capacity percentile: NaN is an exhausted percentile (shift_summary.hpp), never a strength; "exhausted" to
+// a reader and in CSV and JSON.
 Cell capacity_cell(double capacity) {
-  return std::isnan(capacity) ? Cell::missing("exhausted") : percent_cell(capacity);
+  return std::isnan(capacity) ? Cell::label("exhausted", kExhaustedJson) : percent_cell(capacity);
 }
 Cell cycle_cell(double cycle) {
-  return Cell::number(cycle, std::isfinite(cycle) ? fmt::format("{:.0f}", cycle) : "∞");
+  return std::isfinite(cycle) ? Cell::number(cycle, fmt::format("{:.0f}", cycle)) : not_exhausted_cell();
 }
 
 std::vector<Column> percentile_columns(std::string corner, std::string corner_key) {
@@ -36,12 +42,29 @@ std::vector<Column> percentile_columns(std::string corner, std::string corner_ke
   return columns;
 }
 
-Table capacity_table(const ShiftSummary& shift, const ShiftJoint& joint) {
+// Where a reporting time falls in its cycle (studies/input/reporting_times.hpp): "end" at a cycle's end
+// (after its closing rest), "end of work" just before that rest, else nothing.
+Cell cycle_point_cell(double t, const ShiftSummary& shift, double closing_rest_s) {
+  const auto at_cycle_end = [&](double x) {
+    const double k = x / shift.cycle_s;
+    return x > 0.0 && std::abs(k - std::round(k)) <= 1e-9 * std::max(1.0, k);
+  };
+  if (at_cycle_end(t)) return Cell::label(fmt::format("end of cycle {:.0f}", t / shift.cycle_s), "cycle_end");
+  if (closing_rest_s > 0.0 && at_cycle_end(t + closing_rest_s))
+    return Cell::label(fmt::format("end of work, cycle {:.0f}", (t + closing_rest_s) / shift.cycle_s),
+                       "work_end");
+  return Cell::text("");
+}
+
+Table capacity_table(const ShiftSummary& shift, const ShiftJoint& joint, double closing_rest_s) {
   std::vector<Column> columns = percentile_columns("Time [s]", "time_s");
-  columns.insert(columns.begin() + 1, Column{"exhausted", "fraction_exhausted"});
+  columns.insert(columns.begin() + 1, Column{"in the cycle", "cycle_point"});
+  columns.insert(columns.begin() + 2, Column{"exhausted", "fraction_exhausted"});
   Table t{fmt::format("shift.normalized_strength.{}", joint.label), joint.label, {}, columns, {}, {}};
   for (std::size_t time = 0; time < shift.time_s.size(); ++time) {
-    std::vector<Cell> row{seconds_cell(shift.time_s[time]), percent_cell(joint.fraction_exhausted[time])};
+    std::vector<Cell> row{seconds_cell(shift.time_s[time]),
+                          cycle_point_cell(shift.time_s[time], shift, closing_rest_s),
+                          percent_cell(joint.fraction_exhausted[time])};
     for (double v : joint.capacity[time]) row.push_back(capacity_cell(v));
     t.add_row(std::move(row));
   }
@@ -151,13 +174,29 @@ TableDocument shift_document(const RunResult& result) {
       "piecewise-constant relative load |τ(t)|/S, one step per frame; rests recover under ma_recovery). "
       "**Exhausted workers are reported as exhausted, never as a strength**: a worker exhausted by t ranks "
       "below every capacity, and a percentile whose type-7 lower rank falls among them reads \"exhausted\" "
-      "(CSV `NA`, JSON null); otherwise it is the HS of the non-exhausted workers at that rank.");
-  for (const ShiftJoint& j : shift.joints) bands.tables.push_back(capacity_table(shift, j));
+      "(CSV and JSON `exhausted`); otherwise it is the HS of the non-exhausted workers at that rank. "
+      "**Exhaustion is absorbing**: a worker exhausted in one cycle stays exhausted for the rest of the "
+      "task, "
+      "rests included, since the fatigue model does not describe recovery from exhaustion (under ma_recovery "
+      "the rests recover only the workers not yet exhausted), so the exhausted share never falls.");
+  const double closing_rest_s =
+      !s.task.phases.empty() && s.task.phases.back().kind == TaskPhase::Kind::rest && s.task.cycle_repeat > 1
+          ? s.task.phases.back().duration_s
+          : 0.0;
+  if (s.task.cycle_repeat > 1)
+    bands.notes.push_back(fmt::format(
+        "Reported every {:g} s, and where that grid would hide the cycles: at the ends of cycles 1, 2, 5, "
+        "10, … "
+        "before {:g} s, and, when the cycle ends in a rest, at the end of each reported cycle's work, just "
+        "before that rest (its trough), beside the cycle's end after the rest (its recovered peak).",
+        s.task.reporting_interval_s, s.task.reporting_interval_s));
+  for (const ShiftJoint& j : shift.joints) bands.tables.push_back(capacity_table(shift, j, closing_rest_s));
   doc.sections.push_back(std::move(bands));
   TableSection exhaustion{"Exhaustion", {}, {}};
   exhaustion.notes.push_back(
       "Time to exhaustion (the first time HS(t)/HS_max falls to the relative load) and the 1-based cycle it "
-      "happens in, per percentile of all workers; ∞: not exhausted within the task. Min capable: for a "
+      "happens in, per percentile of all workers; ∞: not exhausted within the task (CSV and JSON "
+      "`not_exhausted`). Min capable: for a "
       "published strength, the smallest share of the workers whose strength exceeds the torque of a loaded "
       "step of the cycle (3DSSPP's percent capable), and when in the cycle.");
   exhaustion.tables.push_back(exhaustion_table(shift));

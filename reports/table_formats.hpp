@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 #include "reports/table.hpp"
 
 namespace ergopop::reports {
@@ -28,6 +30,8 @@ std::string csv_file_name(const Table& table);
 // {"id", "title", "columns": [keys], "units": [per row, when present], "rows": [[values]]}; an
 // interval is [lower, upper]; text cells are strings.
 std::string json_table(const Table& table);
+// The same as a JSON value, for a document that holds several tables (reports/run_report.cpp).
+nlohmann::ordered_json json_table_value(const Table& table);
 
 // A <table> with the title as its caption; every value cell carries data-value (the CSV text of its
 // value), a flagged cell the class "cannot-hold". Text is HTML-escaped.

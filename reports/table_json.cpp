@@ -31,7 +31,7 @@ Json cell_json(const Cell& cell) {
 
 }  // namespace
 
-std::string json_table(const Table& table) {
+nlohmann::ordered_json json_table_value(const Table& table) {
   Json columns = Json::array();
   for (const Column& c : table.columns) columns.push_back(c.key);
   Json rows = Json::array();
@@ -43,7 +43,9 @@ std::string json_table(const Table& table) {
   Json out = {{"id", table.id}, {"title", table.title}, {"columns", columns}};
   if (!table.row_units.empty()) out["units"] = table.row_units;
   out["rows"] = rows;
-  return out.dump(2) + "\n";
+  return out;
 }
+
+std::string json_table(const Table& table) { return json_table_value(table).dump(2) + "\n"; }
 
 }  // namespace ergopop::reports

@@ -1,12 +1,11 @@
 // JSON rendering of `ergopop validate`; the keys are listed in studies/runs/validation.hpp's structs:
-// {ergopop_version, seed, study, validation: {joint, cohort_size, cohorts, center, measured_source,
-//  pooled: {...}, statistics: {<key>: {measured, cohorts, mean, median, interval_95, fraction_as_far,
-//  fraction_at_most, fraction_at_least}}}}. Reductions are fractions; undefined figures are null.
+// {study, seed, workers, ergopop_version, ergopop_source_commit, validation: {joint, cohort_size, cohorts,
+//  center, measured_source, pooled: {...}, statistics: {<key>: {measured, cohorts, mean, median, interval_95,
+//  fraction_as_far, fraction_at_most, fraction_at_least}}}}. Reductions are fractions; undefined figures are
+//  null.
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-
-#include <ergopop/version.hpp>
 
 #include "reports/study_json.hpp"
 #include "reports/validation_report.hpp"
@@ -47,11 +46,9 @@ std::string render_validation_json(const ValidationResult& r) {
       {"joint", r.joint},        {"cohort_size", r.cohort_size},         {"cohorts", r.cohorts},
       {"center", "median"},      {"measured_source", r.measured.source}, {"pooled", pooled},
       {"statistics", statistics}};
-  const Json out = {{"ergopop_version", kVersion},
-                    {"ergopop_source_commit", kSourceCommit},
-                    {"seed", r.study.seed},
-                    {"study", study_to_json(r.study)},
-                    {"validation", validation}};
+  // The layout of every run's JSON (reports/study_json.hpp): study echo, seed, workers, program, results.
+  Json out = result_header(r.study);
+  out["validation"] = validation;
   return out.dump(2) + "\n";
 }
 

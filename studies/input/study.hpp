@@ -13,6 +13,7 @@
 #include "motion/motion_clip.hpp"
 #include "motion/savitzky_golay.hpp"
 #include "studies/input/posture_file.hpp"
+#include "studies/input/study_echo.hpp"
 
 namespace ergopop::studies {
 
@@ -197,6 +198,7 @@ struct Study {
   std::uint64_t workers = 0;
   std::uint64_t seed = 0;
   std::optional<ValidationSpec> validation;
+  StudyEcho echo;  // the file's own tree, echoed by the outputs (workers and seed as run)
 };
 
 }  // namespace ergopop::studies

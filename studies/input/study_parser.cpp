@@ -21,6 +21,7 @@
 #include "studies/input/builtin_studies.hpp"
 #include "studies/input/input_error.hpp"
 #include "studies/input/published_strength_input.hpp"
+#include "studies/input/study_echo_yaml.hpp"
 #include "studies/input/task_state_yaml.hpp"
 #include "studies/input/yaml_input.hpp"
 
@@ -599,6 +600,7 @@ Study parse_study(const std::string& text, const std::string& source) {
             "validation (a 40-worker-style experiment) applies to a held posture, not to "
             "a task of phases; remove it");
   if (root["validation"]) s.validation = parse_validation(in, root["validation"], s.joints);
+  s.echo = echo_of(root);
   return s;
 }
 

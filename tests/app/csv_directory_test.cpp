@@ -74,7 +74,7 @@ TEST_F(CsvDirectoryTest, WritesOneRectangularCsvPerTable) {
   EXPECT_EQ(files, 3 + 2 * 3 + 1u);
 }
 
-TEST_F(CsvDirectoryTest, MissingCellsAreNaWhereTheJsonIsNull) {
+TEST_F(CsvDirectoryTest, ExhaustedCellsAreExhaustedInBothFormats) {
   ASSERT_EQ(run_ergopop("run drilling --workers 2000 --quiet --format csv --output " + dir_.string() + "/")
                 .exit_code,
             0);
@@ -86,8 +86,8 @@ TEST_F(CsvDirectoryTest, MissingCellsAreNaWhereTheJsonIsNull) {
   const auto& cells = json["grid"]["reduction_at_end"]["shoulder"];
   for (std::size_t r = 0; r < cells.size(); ++r)
     for (std::size_t c = 0; c < cells[r].size(); ++c) {
-      if (cells[r][c].is_null())
-        EXPECT_EQ(table[r + 1][c + 2], "NA");
+      if (cells[r][c].is_string())
+        EXPECT_EQ(table[r + 1][c + 2], cells[r][c].get<std::string>());
       else
         EXPECT_EQ(std::stod(table[r + 1][c + 2]), cells[r][c].get<double>());
     }

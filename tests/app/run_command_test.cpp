@@ -48,8 +48,8 @@ TEST(RunCommand, JsonCarriesThePapersTablesAndThePopulation) {
   ASSERT_EQ(met[1].size(), 5U);
   EXPECT_NEAR(met[1][2].get<double>(), 176.94, 0.01 * 176.94);
   EXPECT_NEAR(doc["grid"]["met_s"]["elbow"][2][4].get<double>(), 3137.2, 0.01 * 3137.2);
-  // Reduction at 180 s: null where the worker cannot sustain (m̄, S: MET 176.9 s < 180 s).
-  EXPECT_TRUE(doc["grid"]["reduction_at_end"]["shoulder"][0][2].is_null());
+  // Reduction at 180 s: "exhausted" where the worker cannot sustain (m̄, S: MET 176.9 s < 180 s).
+  EXPECT_EQ(doc["grid"]["reduction_at_end"]["shoulder"][0][2], "exhausted");
   EXPECT_NEAR(doc["grid"]["reduction_at_end"]["shoulder"][0][3].get<double>(), 0.625, 0.006);
   EXPECT_EQ(doc["grid"]["normalized_strength"]["time_s"].size(), 7U);
   const auto& shoulder = doc["population"]["shoulder"];
