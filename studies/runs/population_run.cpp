@@ -19,6 +19,7 @@
 #include "studies/pipeline/population_workspace.hpp"
 #include "studies/runs/capacity_sketch.hpp"
 #include "studies/runs/exhausted_percentiles.hpp"
+#include "studies/runs/held_capacity_percentiles.hpp"
 #include "studies/runs/joint_tally.hpp"
 
 namespace ergopop::studies {
@@ -168,9 +169,9 @@ class PopulationRun {
   }
 
  private:
-  // Selections per joint: closed form MET, |rate| (mirrored: HS decreases in it), sustained rate; load
+  // Selections per joint: closed form MET, sustained rate (HS(t) is held_capacity_percentiles'); load
   // history the capacity at each reporting time, MET, sustained reduction.
-  [[nodiscard]] std::size_t columns() const { return closed_form_ ? 3 : times_.size() + 2; }
+  [[nodiscard]] std::size_t columns() const { return closed_form_ ? 2 : times_.size() + 2; }
 
   [[nodiscard]] BlockTally make_tally() const {
     BlockTally tally;
@@ -283,7 +284,6 @@ class PopulationRun {
     const std::uint64_t sustaining = workers_ - not_sustaining;
     if (closed_form_) {
       if (c == 0) return Type7Selection(s.met_s.values(), 0, workers_, false, SelectOrder::value);
-      if (c == 1) return Type7Selection(s.curve.values(), 0, workers_, true, SelectOrder::magnitude);
       if (sustaining == 0) return std::nullopt;
       return Type7Selection(s.curve.values(), not_sustaining, sustaining, false, SelectOrder::value);
     }
@@ -336,8 +336,11 @@ class PopulationRun {
         const std::optional<engine::Type7Selection>* column = &selections[columns() * j];
         if (closed_form_) {
           out.met_s.percentiles = column[0]->percentiles();
-          if (column[2]) out.reduction_at_end.percentiles = column[2]->percentiles(reduction);
-          for (double t : times_) out.normalized_strength.push_back(column[1]->percentiles(hs_at(t)));
+          if (column[1]) out.reduction_at_end.percentiles = column[1]->percentiles(reduction);
+          engine::make_task_arena(options_).execute([&] {
+            out.normalized_strength =
+                held_capacity_percentiles(stored_[j].met_s.values(), stored_[j].curve.values(), times_);
+          });
         } else {
           for (std::size_t c = 0; c < times_.size(); ++c)
             out.normalized_strength.push_back(column[c]->percentiles());
@@ -376,12 +379,11 @@ class PopulationRun {
 
   // Exhausted workers are reported as exhausted (studies/runs/exhausted_percentiles.hpp): the HS(t)
   // percentiles that fall among the workers exhausted by t become NaN. The load-history form stores the
-  // exhausted as kExhaustedCapacity, so the others are the non-exhausted workers' HS at that rank. The closed
-  // form ranks every worker's exp(−rate·t) from one stored rate per worker (what keeps it at 20 M workers/s):
-  // there the exhausted workers' model values, each below its own load, can still interleave with the
-  // non-exhausted ones at the low ranks past the exhausted share (the drilling shoulder's P10 at 30 s: 55.2 %
-  // against 53.8 % with the exhausted ranked first). Selecting per time among the non-exhausted would be
-  // exact but cost 3× the run (measured); not done.
+  // exhausted as kExhaustedCapacity, so the others are the non-exhausted workers' HS at that rank; the exact
+  // closed form ranks the non-exhausted alone (studies/runs/held_capacity_percentiles.hpp), so the rule only
+  // confirms its NaNs. The closed form's sketch (beyond kExactQuantileWorkerLimit) ranks every worker's
+  // exp(−rate·t) from one sketch of the rates: there the exhausted workers' model values, each below its own
+  // load, can still interleave with the non-exhausted ones at the low ranks past the exhausted share.
   void apply_exhausted_rule(const JointTally& tally, JointPopulation& out) const {
     for (std::size_t t = 0; t < out.normalized_strength.size(); ++t)
       out.normalized_strength[t] = with_exhausted(out.normalized_strength[t], workers_, tally.exhausted[t]);
