@@ -24,6 +24,20 @@ std::vector<double> scaled(std::vector<double> v, double factor) {
   return v;
 }
 
+// Percentile i (engine::kReportPercentiles: 1, 5, 10, 25, 50, 75, 90, 95, 99 %) of HS(t)/HS_max in percent at
+// each time. An exhausted percentile (NaN, studies/runs/exhausted_percentiles.hpp) is drawn at 0: exhausted
+// workers have no capacity left to report, so a band's edge drops to the axis where its percentile is
+// exhausted, never closing the band across the times it skips.
+std::vector<double> percentile_curve(const std::vector<PercentileValues>& at_times, std::size_t i) {
+  std::vector<double> v;
+  for (const PercentileValues& at : at_times) v.push_back(std::isnan(at[i]) ? 0.0 : 100.0 * at[i]);
+  return v;
+}
+
+// The band names say what their edge at 0 means.
+constexpr const char* kBandOuter = "5–95 % of workers; 0: exhausted";
+constexpr const char* kBandInner = "25–75 % of workers; 0: exhausted";
+
 Plot histogram_plot(const OutcomeHistogram& h, std::uint64_t total, std::string id, std::string title,
                     std::string x_label, double x_factor) {
   Plot p;
@@ -117,12 +131,7 @@ Plot survival_plot(const RunResult& result, std::size_t joint) {
 Plot strength_band_plot(const RunResult& result, std::size_t joint) {
   const JointPopulation& j = result.population.joints[joint];
   const std::vector<double>& t = result.population.time_s;
-  // engine::kReportPercentiles: 1, 5, 10, 25, 50, 75, 90, 95, 99 %.
-  const auto column = [&](std::size_t i) {
-    std::vector<double> v;
-    for (const PercentileValues& at : j.normalized_strength) v.push_back(100.0 * at[i]);
-    return v;
-  };
+  const auto column = [&](std::size_t i) { return percentile_curve(j.normalized_strength, i); };
   Plot p;
   p.id = fmt::format("fig-{}-strength", slug(j.label));
   p.title = fmt::format("{}: HS(t)/HS_max of the population", j.label);
@@ -130,8 +139,8 @@ Plot strength_band_plot(const RunResult& result, std::size_t joint) {
   p.y_label = "HS(t)/HS_max [%]";
   p.x_max = t.empty() ? 1.0 : t.back();
   p.y_max = 100.0;
-  p.bands.push_back({"5–95 % of the workers", t, column(1), column(7), 222});
-  p.bands.push_back({"25–75 % of the workers", t, column(3), column(5), 170});
+  p.bands.push_back({kBandOuter, t, column(1), column(7), 222});
+  p.bands.push_back({kBandInner, t, column(3), column(5), 170});
   p.series.push_back({"median worker", t, column(4), LineStyle::solid, Marker::circle, false});
   for (const JointGrid& g : result.grid.joints)
     if (g.label == j.label)
@@ -140,30 +149,95 @@ Plot strength_band_plot(const RunResult& result, std::size_t joint) {
   return p;
 }
 
-Plot shift_band_plot(const RunResult& result, std::size_t joint) {
+namespace {
+
+// A cycle that ends in a rest is reported at the end of its work and at its end (studies/input/
+// reporting_times.hpp): the first are its troughs, the others its recovered peaks. 0 when it ends otherwise.
+double closing_rest_s(const TaskSpec& task) {
+  if (task.phases.empty() || task.cycle_repeat < 2 || task.phases.back().kind != TaskPhase::Kind::rest)
+    return 0.0;
+  return task.phases.back().duration_s;
+}
+
+bool is_work_end(double t, double cycle_s, double rest_s) {
+  const double k = (t + rest_s) / cycle_s;
+  return rest_s > 0.0 && t > 0.0 && std::abs(k - std::round(k)) <= 1e-9 * std::max(1.0, k);
+}
+
+// The points of `values` (one per reporting time) at the times `keep` selects, up to `until`.
+template <class Keep>
+std::pair<std::vector<double>, std::vector<double>> points(const std::vector<double>& t,
+                                                           const std::vector<double>& values, Keep keep,
+                                                           double until) {
+  std::pair<std::vector<double>, std::vector<double>> out;
+  for (std::size_t i = 0; i < t.size() && i < values.size(); ++i)
+    if (t[i] <= until * (1 + 1e-9) && keep(i)) {
+      out.first.push_back(t[i]);
+      out.second.push_back(values[i]);
+    }
+  return out;
+}
+
+// The shift's figure up to `until`: the bands and the median at the cycles' troughs (the end of their work)
+// when the cycle ends in a rest, the median after the rest apart, so the curves are the trough-to-peak
+// envelope of the cycles rather than a zigzag between them.
+Plot shift_plot(const RunResult& result, std::size_t joint, double until) {
   const ShiftSummary& shift = *result.shift;
   const ShiftJoint& j = shift.joints[joint];
   const std::vector<double>& t = shift.time_s;
-  // engine::kReportPercentiles: 1, 5, 10, 25, 50, 75, 90, 95, 99 %; an exhausted percentile is NaN (skipped).
+  const double rest_s = closing_rest_s(result.study.task);
+  const auto trough = [&](std::size_t i) { return t[i] == 0.0 || is_work_end(t[i], shift.cycle_s, rest_s); };
+  const auto peak = [&](std::size_t i) { return !is_work_end(t[i], shift.cycle_s, rest_s); };
   const auto column = [&](std::size_t i) {
-    std::vector<double> v;
-    for (const PercentileValues& at : j.capacity) v.push_back(100.0 * at[i]);
-    return v;
+    return points(t, percentile_curve(j.capacity, i), trough, until);
   };
   Plot p;
+  p.x_label = "time [s]";
+  p.y_label = "HS(t)/HS_max, workers exhausted [%]";
+  p.x_max = t.empty() ? 1.0 : std::min(until, t.back());
+  p.y_max = 100.0;
+  const char* at = rest_s > 0.0 ? ", work end" : "";
+  const auto [x, p5] = column(1);
+  p.bands.push_back({fmt::format("5–95 %{}; 0: exhausted", at), x, p5, column(7).second, 222});
+  p.bands.push_back({fmt::format("25–75 %{}; 0: exhausted", at), x, column(3).second, column(5).second, 170});
+  p.series.push_back(
+      {fmt::format("median worker{}", at), x, column(4).second, LineStyle::solid, Marker::circle, false});
+  if (rest_s > 0.0) {
+    const auto [xp, median] = points(t, percentile_curve(j.capacity, 4), peak, until);
+    p.series.push_back({"median worker, after rest", xp, median, LineStyle::dotted, Marker::square, false});
+  }
+  const auto [xe, exhausted] = points(
+      t, scaled(j.fraction_exhausted, 100.0), [](std::size_t) { return true; }, until);
+  p.series.push_back({"workers exhausted by t", xe, exhausted, LineStyle::dashed, Marker::none, true});
+  return p;
+}
+
+}  // namespace
+
+Plot shift_band_plot(const RunResult& result, std::size_t joint) {
+  const ShiftSummary& shift = *result.shift;
+  const ShiftJoint& j = shift.joints[joint];
+  Plot p = shift_plot(result, joint, shift.time_s.empty() ? 0.0 : shift.time_s.back());
   p.id = fmt::format("fig-{}-shift", slug(j.label));
   p.title = fmt::format("{}: HS(t)/HS_max over the task", j.label);
   p.subtitle = fmt::format("{} cycles of {:g} s; {:.1f} % of the {} workers exhausted by the end",
                            shift.cycles, shift.cycle_s, 100.0 * j.fraction_exhausted.back(), shift.workers);
-  p.x_label = "time [s]";
-  p.y_label = "HS(t)/HS_max, workers exhausted [%]";
-  p.x_max = t.empty() ? 1.0 : t.back();
-  p.y_max = 100.0;
-  p.bands.push_back({"5–95 % of the workers", t, column(1), column(7), 222});
-  p.bands.push_back({"25–75 % of the workers", t, column(3), column(5), 170});
-  p.series.push_back({"median worker", t, column(4), LineStyle::solid, Marker::circle, false});
-  p.series.push_back({"workers exhausted by t", t, scaled(j.fraction_exhausted, 100.0), LineStyle::dashed,
-                      Marker::none, true});
+  return p;
+}
+
+Plot shift_start_plot(const RunResult& result, std::size_t joint) {
+  const ShiftSummary& shift = *result.shift;
+  const ShiftJoint& j = shift.joints[joint];
+  const double interval_s = result.study.task.reporting_interval_s;
+  std::size_t count = 0;
+  while (count < shift.time_s.size() && shift.time_s[count] <= interval_s * (1 + 1e-9)) ++count;
+  if (count < 3 || shift.cycles < 2) return Plot{};
+  Plot p = shift_plot(result, joint, interval_s);
+  p.id = fmt::format("fig-{}-shift-start", slug(j.label));
+  p.title = fmt::format("{}: the first {:g} s", j.label, interval_s);
+  const double cycles = std::floor(interval_s / shift.cycle_s + 1e-9);
+  p.subtitle = fmt::format("{:g} cycles of {:g} s; {:.1f} % of the workers exhausted by {:g} s", cycles,
+                           shift.cycle_s, 100.0 * j.fraction_exhausted[count - 1], shift.time_s[count - 1]);
   return p;
 }
 

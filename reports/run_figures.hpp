@@ -23,8 +23,13 @@ SurvivalPoints survival_points(const studies::JointPopulation& joint, const std:
 Plot survival_plot(const studies::RunResult& result, std::size_t joint);
 Plot strength_band_plot(const studies::RunResult& result, std::size_t joint);
 // A task of phases (result.shift): the HS(t)/HS_max bands over the whole task and the share exhausted by t;
-// a band stops where its percentile falls among the exhausted.
+// a band's edge drops to the axis where its percentile falls among the exhausted. Where the cycle ends in a
+// rest, the reporting times (studies/input/reporting_times.hpp) pair each cycle's end of work (its trough)
+// with its end (after the rest), so the curves draw the cycle's trough-to-peak envelope.
 Plot shift_band_plot(const studies::RunResult& result, std::size_t joint);
+// The same over the first reporting interval only: the first cycles, where the weakest workers exhaust.
+// Empty (no series) when no time is reported inside the first interval.
+Plot shift_start_plot(const studies::RunResult& result, std::size_t joint);
 Plot met_by_strength_plot(const studies::RunResult& result, std::size_t joint);
 // Empty (no bars) when the run kept no histogram (streaming quantiles beyond the exact limits of
 // studies/runs/population_run.hpp).

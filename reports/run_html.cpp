@@ -79,7 +79,8 @@ void joint_figures(HtmlPage& page, const RunResult& r, std::size_t j) {
   add(strength_band_plot(r, j),
       "Normalized strength HS(t)/HS_max under the task's load, the population's median and bands (as the "
       "paper's figure \"Fatigue evaluation after drilling a hole\", for a population instead of one "
-      "worker).");
+      "worker). Exhausted workers rank below every capacity: a band's edge drops to the axis (0 %) where its "
+      "percentile is exhausted.");
   add(met_by_strength_plot(r, j),
       "MET of the reference worker against the strength percentile, for the fatigue-resistance rows of the "
       "grid (the paper's endurance figures).");
@@ -111,8 +112,17 @@ std::string render_run_html(const RunResult& r) {
           svg_plot(plot),
           "Normalized strength HS(t)/HS_max over the whole task: the population's median and bands, and "
           "the share of the workers exhausted by t (dashed). Exhausted workers are counted as "
-          "exhausted, never as a strength: a band's edge stops where that percentile is exhausted.",
+          "exhausted, never as a strength: a band's edge drops to the axis (0 %) where its percentile is "
+          "exhausted, and stays there (exhaustion is absorbing). Where the cycle ends in a rest, each "
+          "reported cycle is drawn at the end of its work and at its end, after the rest: the curves "
+          "follow the cycle's trough and its recovered peak.",
           plot.id);
+      const Plot start = shift_start_plot(r, j);
+      if (!start.series.empty())
+        page.figure(svg_plot(start),
+                    "The same over the first reporting interval, at the ends of cycles 1, 2, 5, 10, … (and "
+                    "their ends of work): the first cycles, where the weakest workers exhaust.",
+                    start.id);
     }
     page.raw(html_sections(run_document(r)));
     return page.finish();

@@ -39,8 +39,9 @@ struct View {
 };
 
 void draw_view(std::string& out, const View& v, const std::string& title,
-               const std::vector<SegmentLine>& lines, const std::vector<models::ExternalWrench>& loads,
-               const models::FramePoses& poses, const models::BodyModel& body) {
+               const std::vector<SegmentLine>& lines, const std::vector<SegmentLine>& girdles,
+               const std::vector<models::ExternalWrench>& loads, const models::FramePoses& poses,
+               const models::BodyModel& body) {
   out += fmt::format(
       "<text x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
       num(v.offset_x + kViewWidth / 2), html_escape(title));
@@ -55,6 +56,14 @@ void draw_view(std::string& out, const View& v, const std::string& title,
       "<path class=\"segments\" d=\"{}\" stroke=\"black\" stroke-width=\"4\" stroke-linecap=\"round\" "
       "fill=\"none\"/>\n",
       d);
+  std::string g;
+  for (const SegmentLine& s : girdles)
+    g += fmt::format("M{} {}L{} {}", num(v.x(s.start_m)), num(v.y(s.start_m)), num(v.x(s.end_m)),
+                     num(v.y(s.end_m)));
+  out += fmt::format(
+      "<path class=\"girdles\" d=\"{}\" stroke=\"black\" stroke-width=\"4\" stroke-linecap=\"round\" "
+      "fill=\"none\"/>\n",
+      g);
   const models::Segment& head = body.segment("head");
   const Eigen::Vector3d head_centre =
       poses[head.joint].origin_m + poses[head.joint].rotation * head.com_local_m;
@@ -112,9 +121,25 @@ std::vector<SegmentLine> segment_lines(const models::BodyModel& body, const stud
   return lines;
 }
 
+std::vector<SegmentLine> girdle_lines(const models::BodyModel& body, const studies::TaskState& state) {
+  const std::vector<SegmentLine> lines = segment_lines(body, state);
+  const auto index = [](std::string_view name) {
+    std::size_t i = 0;
+    while (models::segment_table()[i].name != name) ++i;
+    return i;
+  };
+  const Eigen::Vector3d shoulder_line = lines[index("thorax")].end_m;
+  const Eigen::Vector3d hip_line = lines[index("pelvis")].start_m;
+  return {{shoulder_line, lines[index("right_upper_arm")].start_m},
+          {shoulder_line, lines[index("left_upper_arm")].start_m},
+          {hip_line, lines[index("right_thigh")].start_m},
+          {hip_line, lines[index("left_thigh")].start_m}};
+}
+
 std::string stick_figure_svg(const std::string& id, const models::BodyModel& body,
                              const studies::TaskState& state) {
   const std::vector<SegmentLine> lines = segment_lines(body, state);
+  const std::vector<SegmentLine> girdles = girdle_lines(body, state);
   const models::FramePoses poses = models::forward_kinematics(body, state.q());
   const std::vector<models::ExternalWrench> loads = models::resolve_loads(body, state.loads);
   double floor_z = 0.0;
@@ -129,10 +154,10 @@ std::string stick_figure_svg(const std::string& id, const models::BodyModel& bod
       "width=\"{}\" height=\"{}\" font-family=\"DejaVu Sans, Arial, sans-serif\" role=\"img\" "
       "aria-label=\"posture, front and side view\">\n<rect width=\"{}\" height=\"{}\" fill=\"white\"/>\n",
       html_escape(id), 2 * kViewWidth, height, 2 * kViewWidth, height, 2 * kViewWidth, height);
-  draw_view(out, View{0.0, false, floor_z, height}, "front (worker's left on the right)", lines, loads, poses,
-            body);
+  draw_view(out, View{0.0, false, floor_z, height}, "front (worker's left on the right)", lines, girdles,
+            loads, poses, body);
   draw_view(out, View{kViewWidth, true, floor_z, height}, "side (from the right, forward to the right)",
-            lines, loads, poses, body);
+            lines, girdles, loads, poses, body);
   out += fmt::format(
       "<text x=\"10\" y=\"{}\" font-size=\"11\">{:.3f} m, {:.1f} kg; arrows: external loads, {:g} m per 100 "
       "N</text>\n",

@@ -44,8 +44,14 @@ std::vector<std::vector<HtmlCell>> table_rows(const std::string& html, const std
   return rows;
 }
 
-// A cell's value against the JSON's: null is an endless or missing value.
+// A cell's value against the JSON's: null is a missing value; "exhausted" and "not_exhausted" are states,
+// shown as text (no data-value).
 void expect_same(const std::string& shown, const Json& json, const std::string& where) {
+  if (json.is_string()) {
+    EXPECT_TRUE(json == "exhausted" || json == "not_exhausted") << where << ": " << json;
+    EXPECT_TRUE(shown.empty()) << where << ": " << shown;
+    return;
+  }
   if (json.is_null()) {
     EXPECT_TRUE(shown == "inf" || shown == "NA") << where << ": " << shown;
     return;
@@ -130,6 +136,37 @@ TEST_F(RunHtmlTest, PopulationTablesCarryTheJsonNumbers) {
   expect_same(summary[1][0].value, population["elbow"]["fraction_not_sustaining"], "summary elbow");
 }
 
+// The HS(t) band follows the exhausted rule (reports/run_figures.cpp): the drilling shoulder's P5 is
+// exhausted from 30 s on at 20,000 workers, and there the 5–95 % band's lower edge lies on the axis (y = 320,
+// the plot's bottom, reports/svg_plot.cpp), elsewhere at the JSON's percentile (y = 320 − 280·HS); the band's
+// path runs along the upper edge (P95) forward, then the lower edge (P5) back, one point per reporting time.
+TEST_F(RunHtmlTest, TheStrengthBandDropsToTheAxisWhereItsPercentileIsExhausted) {
+  const std::string& html = *html_;
+  const std::size_t figure = html.find("id=\"fig-shoulder-strength\"");
+  ASSERT_NE(figure, std::string::npos);
+  const std::size_t band = html.find("<path class=\"band\" d=\"", figure);
+  ASSERT_NE(band, std::string::npos);
+  const std::size_t from = band + std::string("<path class=\"band\" d=\"").size();
+  const std::string d = html.substr(from, html.find('"', from) - from);
+  std::vector<double> ys;
+  const std::regex point_re("[ML]([-0-9.]+) ([-0-9.]+)");
+  for (auto m = std::sregex_iterator(d.begin(), d.end(), point_re); m != std::sregex_iterator(); ++m)
+    ys.push_back(std::stod((*m)[2]));
+  const Json& hs = (*json_)["population"]["shoulder"]["normalized_strength"];
+  const std::size_t n = (*json_)["population"]["time_s"].size();
+  ASSERT_EQ(ys.size(), 2 * n) << d;
+  const auto expected_y = [](const Json& v) {
+    return v.is_string() ? 320.0 : 320.0 - 280.0 * v.get<double>();
+  };
+  std::size_t exhausted = 0;
+  for (std::size_t t = 0; t < n; ++t) {
+    EXPECT_NEAR(ys[t], expected_y(hs["p95"][t]), 0.006) << "P95 at time " << t;
+    EXPECT_NEAR(ys[2 * n - 1 - t], expected_y(hs["p5"][t]), 0.006) << "P5 at time " << t;
+    exhausted += hs["p5"][t] == "exhausted" ? 1 : 0;
+  }
+  EXPECT_GE(exhausted, 1u) << "the test needs a study whose P5 becomes exhausted";
+}
+
 TEST_F(RunHtmlTest, HasEveryFigureAndNoNetworkAddress) {
   const std::string& html = *html_;
   std::size_t figures = 0;
@@ -165,7 +202,7 @@ TEST_F(RunHtmlTest, MarksTheGridCellsWhereTheWorkerCannotHold) {
     ++flagged;
   std::size_t missing = 0;
   for (const auto& row : (*json_)["grid"]["reduction_at_end"]["shoulder"])
-    for (const auto& cell : row) missing += cell.is_null() ? 1 : 0;
+    for (const auto& cell : row) missing += cell == "exhausted" ? 1 : 0;
   EXPECT_EQ(missing, 6u);
   EXPECT_EQ(flagged, missing);
 }
