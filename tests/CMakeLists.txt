@@ -15,12 +15,14 @@ include(GoogleTest)
 #   besides their folder's, so that `ctest -LE slow` is the quick loop. The label is set per program by a
 #   script ctest includes after the discovered tests (gtest_discover_tests' PROPERTIES flattens a list
 #   value, CMake 3.25), from the list of test names discovery leaves in <program>_TESTS.
+# Each entry is <folder>=<library>[,<library>…]: commas, because a semicolon inside a list element would split
+# it into two entries.
 set(test_layers
     "distributions=ergopop::distributions"
     "models=ergopop::models"
-    "engine=ergopop::engine;ergopop::distributions"
+    "engine=ergopop::engine,ergopop::distributions"
     "motion=ergopop::motion"
-    "studies/input=ergopop::studies_input;yaml-cpp"
+    "studies/input=ergopop::studies_input,yaml-cpp"
     "studies/pipeline=ergopop::studies_pipeline"
     "studies/runs=ergopop::studies_runs"
     "reports=ergopop::reports"
@@ -51,6 +53,7 @@ endfunction()
 set(slow_labels_script "")
 foreach(entry ${test_layers})
   string(REPLACE "=" ";" parts "${entry}")
+  string(REPLACE "," ";" parts "${parts}")
   list(POP_FRONT parts folder)
   string(REPLACE "/" "_" prefix ${folder})
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
