@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tests/app/run_command.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::app {
 namespace {
@@ -50,8 +51,8 @@ std::vector<std::vector<std::string>> rows(const std::string& csv) {
 class CsvDirectoryTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("ergopop_csv_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = test_support::private_temp_folder().path() /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::remove_all(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

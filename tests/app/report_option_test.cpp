@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tests/app/run_command.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::app {
 namespace {
@@ -21,9 +22,8 @@ std::string read_file(const std::filesystem::path& path) {
 class ReportOptionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("ergopop_report_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = test_support::private_temp_folder().path() /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }

@@ -2,8 +2,6 @@
 // thread counts, and the output-file and bad-input rules.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <ergopop/version.hpp>
 #include <filesystem>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include "tests/app/run_command.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::app {
 namespace {
@@ -28,7 +27,7 @@ std::string read_file(const fs::path& path) {
 }
 
 fs::path scratch_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("ergopop_run_test_" + std::to_string(::getpid()));
+  const fs::path dir = test_support::private_temp_folder().path() / "run";
   fs::create_directories(dir);
   return dir;
 }

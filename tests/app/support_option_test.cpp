@@ -9,12 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_command.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::app {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = test_support::private_temp_folder().file(name);
   std::ofstream(path) << text;
   return path;
 }

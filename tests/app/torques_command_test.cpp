@@ -10,12 +10,13 @@
 #include <sstream>
 
 #include "tests/app/run_command.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::app {
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = test_support::private_temp_folder().file(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -58,7 +59,7 @@ TEST(TorquesCommand, HeldPostureGivesTheStaticHandCalculation) {
 
 TEST(TorquesCommand, JsonAndOutputFile) {
   const std::string clip = write_temp("ergopop_torques_json.csv", held_drilling_csv());
-  const std::string out = (std::filesystem::temp_directory_path() / "ergopop_torques_out.json").string();
+  const std::string out = test_support::private_temp_folder().file("torques_out.json");
   std::remove(out.c_str());
   const CommandResult r = run_ergopop("torques " + clip + " --format json --output " + out);
   ASSERT_EQ(r.exit_code, 0);
@@ -81,7 +82,7 @@ TEST(TorquesCommand, JsonAndOutputFile) {
 }
 
 TEST(TorquesCommand, MalformedMotionExitsTwoWithoutOutput) {
-  const std::string out = (std::filesystem::temp_directory_path() / "ergopop_torques_bad.csv").string();
+  const std::string out = test_support::private_temp_folder().file("torques_bad.csv");
   std::remove(out.c_str());
   for (const std::string& text : {std::string("time_s,right_elbow_flexion\n0,1\n0.1,nan\n"),
                                   std::string("time_s,right_elbow_flexion\n0,1\n0,2\n"),
@@ -138,7 +139,7 @@ TEST(TorquesCommand, ShippedBvhAndCsvClipsGiveTheSameTorques) {
 }
 
 TEST(TorquesCommand, MalformedBvhExitsTwoWithoutOutput) {
-  const std::string out = (std::filesystem::temp_directory_path() / "ergopop_torques_bvh_out.csv").string();
+  const std::string out = test_support::private_temp_folder().file("torques_bvh_out.csv");
   std::remove(out.c_str());
   std::ifstream in(kClips + "reach_overhead.bvh");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

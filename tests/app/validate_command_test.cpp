@@ -12,6 +12,7 @@
 #include <string>
 
 #include "tests/app/run_command.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::app {
 namespace {
@@ -95,7 +96,7 @@ std::string read_file(const std::filesystem::path& path) {
 }
 
 TEST(ValidateCommand, OutputFileHoldsTheSameTextAndIsNotOverwrittenWithoutForce) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ergopop_validate_command_test";
+  const std::filesystem::path dir = test_support::private_temp_folder().path() / "validate";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / "validation.md";

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "studies/input/input_error.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::reports {
 namespace {
@@ -27,9 +28,9 @@ namespace fs = std::filesystem;
 class OutputFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "ergopop_output_file_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
+    dir_ = test_support::private_temp_folder().path() /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -25,6 +25,7 @@
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -36,7 +37,7 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // 20° and elbows 70°, a 10 kg box half in each hand.
 template <class KneeDeg>
 std::string clip_file(const std::string& name, int frames, KneeDeg knee_deg) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+  const std::filesystem::path path = test_support::private_temp_folder().path() / name;
   std::ofstream out(path);
   out << std::setprecision(17)
       << "time_s,right_knee_flexion,left_knee_flexion,right_hip_flexion,left_hip_flexion,"

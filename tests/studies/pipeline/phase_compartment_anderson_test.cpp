@@ -38,6 +38,7 @@
 #include "studies/pipeline/worker_sampler.hpp"
 #include "tests/studies/pipeline/compartment_reduction.hpp"
 #include "tests/support/counting_operator_new.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -52,7 +53,7 @@ models::ThreeCompartmentParameters trunk() {
 // flexed the rest (trunk upright), shoulders 20°, elbows 70°, a 10 kg box half in each hand: the clip of
 // tests/studies/pipeline/phase_anderson_strength_test.cpp.
 std::string squat_clip() {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ergopop_compartment_squat.csv";
+  const std::filesystem::path path = test_support::private_temp_folder().path() / "compartment_squat.csv";
   std::ofstream out(path);
   out << std::setprecision(17)
       << "time_s,right_knee_flexion,left_knee_flexion,right_hip_flexion,left_hip_flexion,"

@@ -20,6 +20,7 @@
 #include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/worker_sampler.hpp"
 #include "tests/support/counting_operator_new.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -63,7 +64,7 @@ seed: 5
 // A squat of 2 s at 50 Hz (knee 20° → 100° → 20°, ankle a quarter of it, hips the rest), a 10 kg box held
 // between a hold at the squat's bottom and a rest; hip, knee and ankle strengths from anderson_2007.
 std::string anderson_study() {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ergopop_batch_squat.csv";
+  const std::filesystem::path path = test_support::private_temp_folder().path() / "batch_squat.csv";
   std::ofstream out(path);
   out << std::setprecision(17)
       << "time_s,right_knee_flexion,right_hip_flexion,right_ankle_dorsiflexion,right_hand_force_z_n\n";

@@ -12,6 +12,7 @@
 #include "models/fatigue_model.hpp"
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::studies::testing {
 
@@ -51,11 +52,11 @@ inline std::string rest(double duration_s) {
   return s.str();
 }
 
-// A short motion clip, written to the temporary folder as `stem`.csv (one name per test program, so that
-// programs running in parallel do not share it): the shoulder swings from 20° to 100° and back over 2 s at
-// 50 Hz, 3 kg in the hand.
+// A short motion clip, written as `stem`.csv in the test's private folder
+// (tests/support/private_temp_folder.hpp): the shoulder swings from 20° to 100° and back over 2 s at 50 Hz, 3
+// kg in the hand.
 inline std::string swing_clip_file(const std::string& stem) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / (stem + ".csv");
+  const std::filesystem::path path = test_support::private_temp_folder().path() / (stem + ".csv");
   std::ofstream out(path);
   out << "time_s,right_shoulder_flexion,right_elbow_flexion,right_hand_force_z_n\n";
   for (int i = 0; i <= 100; ++i) {

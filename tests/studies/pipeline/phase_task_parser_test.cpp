@@ -10,6 +10,7 @@
 #include "studies/input/input_error.hpp"
 #include "studies/input/study_parser.hpp"
 #include "studies/pipeline/phase_task_model.hpp"
+#include "tests/support/private_temp_folder.hpp"
 
 namespace ergopop::studies {
 namespace {
@@ -91,7 +92,7 @@ TEST(PhaseTaskParser, ErrorsNameTheirPlace) {
 
 // A motion file is read relative to the study file; its own errors name the motion file and its line.
 TEST(PhaseTaskParser, MotionFileRelativeToTheStudyAndItsErrors) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "ergopop_phase_parser";
+  const std::filesystem::path folder = test_support::private_temp_folder().path() / "phase_parser";
   std::filesystem::create_directories(folder);
   {
     std::ofstream good(folder / "clip.csv");
