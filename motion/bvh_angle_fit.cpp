@@ -189,7 +189,7 @@ MotionClip fit_bvh_angles(const BvhFile& bvh, const BvhOptions& options) {
   const std::string mapping_name =
       default_mapping ? "the default mapping (data/bvh_mapping.txt)" : options.mapping_file;
   const BvhMapping mapping = parse_bvh_mapping(
-      default_mapping ? default_bvh_mapping_text() : read_motion_text_file(options.mapping_file),
+      default_mapping ? default_bvh_mapping_text() : read_mapping_text_file(options.mapping_file),
       mapping_name);
   const std::array<int, kLandmarkCount> node = resolve_landmarks(bvh, mapping, mapping_name);
 
@@ -244,6 +244,10 @@ MotionClip fit_bvh_angles(const BvhFile& bvh, const BvhOptions& options) {
     }
     fit.set_targets(std::move(targets));
     angle = fit.solve(angle);
+    // The channels are bounded (motion/input_limits.hpp), so this is a guard: NaN never reaches a torque.
+    if (!angle.allFinite())
+      throw std::invalid_argument(bvh.source + ": frame " + std::to_string(f + 1) +
+                                  ": the joint angles fitted to it are not finite numbers");
     clip.time_s.push_back(static_cast<double>(f) * bvh.frame_time_s);
     clip.angle_rad.push_back(angle);
     clip.loads.emplace_back();

@@ -3,11 +3,14 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
 
+#include "motion/input_limits.hpp"
+#include "motion/regular_file.hpp"
 #include "motion/text_file.hpp"
 
 namespace ergopop::motion {
@@ -48,12 +51,22 @@ class Tokens {
   }
   void expect(std::string_view keyword) {
     const std::string_view w = word(keyword);
-    if (w != keyword) fail("expected '" + std::string(keyword) + "', found '" + std::string(w) + "'");
+    if (w != keyword) fail("expected '" + std::string(keyword) + "', found '" + escaped_for_message(w) + "'");
   }
   double number(std::string_view what) {
     const std::string_view w = word(what);
     const std::optional<double> v = finite_number(w);
-    if (!v) fail(std::string(what) + ": '" + std::string(w) + "' is not a finite number");
+    if (!v) fail(std::string(what) + ": '" + escaped_for_message(w) + "' is not a finite number");
+    return *v;
+  }
+  // A number within [lo, hi] (motion/input_limits.hpp).
+  double number_in(std::string_view what, double lo, double hi) {
+    const std::string_view w = word(what);
+    const std::optional<double> v = finite_number(w);
+    if (!v) fail(std::string(what) + ": '" + escaped_for_message(w) + "' is not a finite number");
+    if (*v < lo || *v > hi)
+      fail(std::string(what) + ": " + std::string(w) + " is outside [" + format_number(lo) + ", " +
+           format_number(hi) + "]");
     return *v;
   }
   // The rest of the current line (for the MOTION section, which is line-based), advancing past it.
@@ -88,19 +101,19 @@ BvhChannel parse_channel(Tokens& in) {
   if (w == "Xrotation") return BvhChannel::x_rotation;
   if (w == "Yrotation") return BvhChannel::y_rotation;
   if (w == "Zrotation") return BvhChannel::z_rotation;
-  in.fail("unknown channel '" + std::string(w) + "'; expected Xposition, Yposition, Zposition, Xrotation, " +
-          "Yrotation or Zrotation");
+  in.fail("unknown channel '" + escaped_for_message(w) +
+          "'; expected Xposition, Yposition, Zposition, Xrotation, " + "Yrotation or Zrotation");
 }
 
 Eigen::Vector3d parse_offset(Tokens& in) {
   in.expect("OFFSET");
   Eigen::Vector3d offset;
-  for (int k = 0; k < 3; ++k) offset(k) = in.number("OFFSET");
+  for (int k = 0; k < 3; ++k) offset(k) = in.number_in("OFFSET", -kMaxBvhLength, kMaxBvhLength);
   return offset;
 }
 
-// After "ROOT name" or "JOINT name": { OFFSET CHANNELS children }.
-void parse_node(Tokens& in, BvhFile& bvh, std::string name, int parent) {
+// After "ROOT name" or "JOINT name": "{ OFFSET x y z CHANNELS n names...", the node's children and "}" left.
+void open_node(Tokens& in, BvhFile& bvh, std::string name, int parent) {
   const int index = static_cast<int>(bvh.nodes.size());
   bvh.nodes.push_back({std::move(name), parent, Eigen::Vector3d::Zero(), {}, bvh.channel_count});
   in.expect("{");
@@ -112,11 +125,25 @@ void parse_node(Tokens& in, BvhFile& bvh, std::string name, int parent) {
   }
   for (int k = 0; k < static_cast<int>(count); ++k) bvh.nodes[index].channels.push_back(parse_channel(in));
   bvh.channel_count += static_cast<int>(count);
-  for (;;) {
+}
+
+// The hierarchy after "ROOT", read with a stack of the open nodes rather than by recursion, so that the depth
+// of a file's nesting cannot exhaust the program's stack; a nesting deeper than kMaxBvhDepth is refused.
+void parse_hierarchy(Tokens& in, BvhFile& bvh) {
+  std::vector<int> open;  // the nodes whose '}' has not come yet, innermost last
+  open_node(in, bvh, std::string(in.word("the root's name")), -1);
+  open.push_back(0);
+  while (!open.empty()) {
+    const int index = open.back();
     const std::string_view w = in.word("JOINT, End Site or '}'");
-    if (w == "}") return;
-    if (w == "JOINT") {
-      parse_node(in, bvh, std::string(in.word("a joint name")), index);
+    if (w == "}") {
+      open.pop_back();
+    } else if (w == "JOINT") {
+      if (open.size() >= kMaxBvhDepth)
+        in.fail("the hierarchy nests deeper than " + std::to_string(kMaxBvhDepth) +
+                " levels; a skeleton is 10 to 25 levels deep");
+      open_node(in, bvh, std::string(in.word("a joint name")), index);
+      open.push_back(static_cast<int>(bvh.nodes.size()) - 1);
     } else if (w == "End") {
       in.expect("Site");
       in.expect("{");
@@ -124,7 +151,7 @@ void parse_node(Tokens& in, BvhFile& bvh, std::string name, int parent) {
       in.expect("}");
       bvh.nodes.push_back({bvh.nodes[index].name + "/End", index, offset, {}, bvh.channel_count});
     } else {
-      in.fail("expected JOINT, End Site or '}', found '" + std::string(w) + "'");
+      in.fail("expected JOINT, End Site or '}', found '" + escaped_for_message(w) + "'");
     }
   }
 }
@@ -144,19 +171,29 @@ BvhFile parse_bvh(const std::string& text, const std::string& file_name) {
   Tokens in(text, file_name);
   in.expect("HIERARCHY");
   in.expect("ROOT");
-  parse_node(in, bvh, std::string(in.word("the root's name")), -1);
+  parse_hierarchy(in, bvh);
   in.expect("MOTION");
   in.expect("Frames:");
   const double frames = in.number("Frames");
-  if (frames < 1 || frames != static_cast<double>(static_cast<long long>(frames))) {
-    in.fail("empty MOTION section: Frames must be a whole number >= 1");
+  if (frames == 0) in.fail("empty MOTION section (Frames: 0); expected at least one frame");
+  if (frames < 1 || frames > static_cast<double>(kMaxMotionFrames) || frames != std::floor(frames)) {
+    in.fail("Frames: " + format_number(frames) + " is not a frame count; expected a whole number from 1 to " +
+            std::to_string(kMaxMotionFrames));
   }
   in.expect("Frame");
   in.expect("Time:");
-  bvh.frame_time_s = in.number("Frame Time");
-  if (bvh.frame_time_s <= 0) in.fail("Frame Time must be > 0 s");
+  bvh.frame_time_s = in.number_in("Frame Time (s)", kMinMotionStep_s, kMaxBvhFrameTime_s);
   in.rest_of_line();
   const auto expected = static_cast<std::size_t>(frames);
+  // Each channel's bound: an angle or a length (motion/input_limits.hpp).
+  std::vector<double> limit(static_cast<std::size_t>(bvh.channel_count));
+  for (const BvhNode& node : bvh.nodes)
+    for (std::size_t k = 0; k < node.channels.size(); ++k)
+      limit[static_cast<std::size_t>(node.first_channel) + k] =
+          node.channels[k] == BvhChannel::x_position || node.channels[k] == BvhChannel::y_position ||
+                  node.channels[k] == BvhChannel::z_position
+              ? kMaxBvhLength
+              : kMaxBvhRotation_deg;
   while (in.next_line()) {
     const std::string_view line = in.rest_of_line();
     std::vector<double> values;
@@ -170,7 +207,13 @@ BvhFile parse_bvh(const std::string& text, const std::string& file_name) {
       const std::optional<double> v = finite_number(line.substr(start, end - start));
       if (!v)
         in.fail("frame " + std::to_string(bvh.frames.size() + 1) + ": '" +
-                std::string(line.substr(start, end - start)) + "' is not a finite number");
+                escaped_for_message(line.substr(start, end - start)) + "' is not a finite number");
+      if (values.size() < limit.size() && std::abs(*v) > limit[values.size()])
+        in.fail("frame " + std::to_string(bvh.frames.size() + 1) + ", value " +
+                std::to_string(values.size() + 1) + ": " + std::string(line.substr(start, end - start)) +
+                " is outside ±" + format_number(limit[values.size()]) +
+                (limit[values.size()] == kMaxBvhLength ? " (a position, in the file's unit)"
+                                                       : " (a rotation, degrees)"));
       values.push_back(*v);
       start = end;
     }

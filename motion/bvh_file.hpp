@@ -10,7 +10,9 @@
 //
 // Errors name `file:line:` and what was wrong: a missing brace or keyword, an unknown channel, a truncated
 // file, a frame with too few or too many values, an empty MOTION section, a value that is not a finite
-// number.
+// number, and a number past its bound (motion/input_limits.hpp: OFFSET and position channels, rotation
+// channels, Frames, Frame Time, nesting deeper than kMaxBvhDepth). The hierarchy is read with a stack of its
+// own, not by recursion, so no file can exhaust the program's stack.
 #include <Eigen/Core>
 
 #include <string>

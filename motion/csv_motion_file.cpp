@@ -5,7 +5,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
+#include "motion/input_limits.hpp"
+#include "motion/regular_file.hpp"
 #include "motion/text_file.hpp"
 
 namespace ergopop::motion {
@@ -54,6 +57,22 @@ std::optional<std::pair<std::string, Column>> load_column(std::string_view name)
   return std::nullopt;
 }
 
+// The range a column's values must lie in (motion/input_limits.hpp): a joint's range of motion widened by
+// kJointRangeMargin_deg, a load's plausibility bound.
+std::pair<double, double> bounds(const Column& column) {
+  if (column.kind == Column::Kind::force) return {-kMaxForceComponent_n, kMaxForceComponent_n};
+  if (column.kind == Column::Kind::moment) return {-kMaxMomentComponent_nm, kMaxMomentComponent_nm};
+  const models::JointRow& row = models::joint_table()[static_cast<std::size_t>(column.index)];
+  return {row.lower_deg - kJointRangeMargin_deg, row.upper_deg + kJointRangeMargin_deg};
+}
+
+std::string unit_of(const Column& column) {
+  if (column.kind == Column::Kind::force) return " N";
+  if (column.kind == Column::Kind::moment) return " N·m";
+  return " degrees (the joint's range of motion and " + format_number(kJointRangeMargin_deg) +
+         " degrees either side)";
+}
+
 std::string expected_columns() {
   std::string points;
   for (const std::string& p : models::body_point_names()) points += (points.empty() ? "" : ", ") + p;
@@ -85,14 +104,16 @@ MotionClip parse_csv_motion(const std::string& text, const std::string& file_nam
     if (!have_header) {
       have_header = true;
       if (fields[0] != "time_s") {
-        throw std::invalid_argument(at_line(
-            file_name, line_number, "the first column must be time_s, not '" + std::string(fields[0]) + "'"));
+        throw std::invalid_argument(
+            at_line(file_name, line_number,
+                    "the first column must be time_s, not '" + escaped_for_message(fields[0]) + "'"));
       }
       for (std::size_t i = 1; i < fields.size(); ++i) {
         const std::string name(fields[i]);
         if (std::find(column_names.begin(), column_names.end(), name) != column_names.end() ||
             name == "time_s") {
-          throw std::invalid_argument(at_line(file_name, line_number, "column '" + name + "' appears twice"));
+          throw std::invalid_argument(
+              at_line(file_name, line_number, "column '" + escaped_for_message(name) + "' appears twice"));
         }
         column_names.push_back(name);
         const auto& table = models::joint_table();
@@ -108,7 +129,8 @@ MotionClip parse_csv_motion(const std::string& text, const std::string& file_nam
         const std::vector<std::string> points = models::body_point_names();
         if (!load || std::find(points.begin(), points.end(), load->first) == points.end()) {
           throw std::invalid_argument(
-              at_line(file_name, line_number, "unknown column '" + name + "'; " + expected_columns()));
+              at_line(file_name, line_number,
+                      "unknown column '" + escaped_for_message(name) + "'; " + expected_columns()));
         }
         Column column = load->second;
         const auto known = std::find(load_points.begin(), load_points.end(), load->first);
@@ -124,21 +146,34 @@ MotionClip parse_csv_motion(const std::string& text, const std::string& file_nam
                                               " values (as the header), found " +
                                               std::to_string(fields.size())));
     }
+    if (clip.time_s.size() == kMaxMotionFrames) {
+      throw std::invalid_argument(at_line(file_name, line_number,
+                                          "more than " + std::to_string(kMaxMotionFrames) +
+                                              " frames; a motion file holds at most that many"));
+    }
     std::vector<double> values(fields.size());
     for (std::size_t i = 0; i < fields.size(); ++i) {
+      const std::string column = i == 0 ? "time_s" : column_names[i - 1];
       const std::optional<double> v = finite_number(fields[i]);
       if (!v) {
-        const std::string column = i == 0 ? "time_s" : column_names[i - 1];
+        throw std::invalid_argument(at_line(
+            file_name, line_number,
+            "column " + column + ": '" + escaped_for_message(fields[i]) + "' is not a finite number"));
+      }
+      const auto [lo, hi] = i == 0 ? std::pair{-kMaxMotionTime_s, kMaxMotionTime_s} : bounds(columns[i - 1]);
+      if (*v < lo || *v > hi) {
         throw std::invalid_argument(
             at_line(file_name, line_number,
-                    "column " + column + ": '" + std::string(fields[i]) + "' is not a finite number"));
+                    "column " + column + ": " + std::string(fields[i]) + " is outside [" + format_number(lo) +
+                        ", " + format_number(hi) + "]" + (i == 0 ? " s" : unit_of(columns[i - 1]))));
       }
       values[i] = *v;
     }
-    if (!clip.time_s.empty() && !(values[0] > clip.time_s.back())) {
-      throw std::invalid_argument(at_line(
-          file_name, line_number,
-          "time_s " + std::string(fields[0]) + " does not increase (times must be strictly increasing)"));
+    if (!clip.time_s.empty() && !(values[0] >= clip.time_s.back() + kMinMotionStep_s)) {
+      throw std::invalid_argument(
+          at_line(file_name, line_number,
+                  "time_s " + std::string(fields[0]) + " does not increase by at least " +
+                      format_number(kMinMotionStep_s) + " s (times must be strictly increasing)"));
     }
     clip.time_s.push_back(values[0]);
     models::JointVector angle = models::JointVector::Zero();

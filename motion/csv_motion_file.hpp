@@ -14,8 +14,11 @@
 //
 // Errors name `file:line:` and what was wrong, and nothing of the file is returned: a missing or repeated
 // column, an unknown name, a row with too few or too many values, a value that is not a finite number (NaN,
-// inf, text), and a time that does not increase strictly (repeated or going back). Joint ranges of motion are
-// not enforced: a recording is a measurement, and joint_table.cpp's ranges are typical values.
+// inf, text), a value outside its bound (motion/input_limits.hpp: an angle more than kJointRangeMargin_deg
+// past the joint's range of motion, a load past the posture file's bounds, a time past ±kMaxMotionTime_s),
+// a time that does not increase by at least kMinMotionStep_s, and more than kMaxMotionFrames frames. The
+// margin, not the range itself: a recording is a measurement, and joint_table.cpp's ranges are typical
+// values.
 #include <string>
 
 #include "motion/motion_clip.hpp"

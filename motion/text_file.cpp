@@ -1,20 +1,22 @@
 #include "motion/text_file.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 #include <stdexcept>
+
+#include "motion/input_limits.hpp"
+#include "motion/regular_file.hpp"
 
 namespace ergopop::motion {
 
 std::string read_motion_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::invalid_argument(path + ": cannot read the file");
-  return text.str();
+  return read_regular_file(path, kMaxMotionFileBytes, "expected a motion file (.csv or .bvh)");
+}
+
+std::string read_mapping_text_file(const std::string& path) {
+  return read_regular_file(path, kMaxTextFileBytes, "expected a BVH mapping file (landmark: node names)");
 }
 
 std::optional<double> finite_number(std::string_view token) {
@@ -28,6 +30,12 @@ std::optional<double> finite_number(std::string_view token) {
     return std::nullopt;
   }
   return value;
+}
+
+std::string format_number(double value) {
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), "%g", value);
+  return text.data();
 }
 
 std::string at_line(const std::string& file_name, std::size_t line, const std::string& message) {

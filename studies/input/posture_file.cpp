@@ -4,6 +4,7 @@
 #include <array>
 #include <numbers>
 
+#include "motion/input_limits.hpp"
 #include "studies/input/task_state_yaml.hpp"
 #include "studies/input/yaml_input.hpp"
 
@@ -12,12 +13,9 @@ namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 constexpr std::size_t kVectorSize = 3;
-// Plausibility bounds of an external load on a person, per world component. 10 kN is ten times the largest
-// hand force a person can exert (about 1 kN in a push with the whole body); a larger number is a unit or
-// typing mistake (N for g, a missing decimal point), not a manual task.
-constexpr double kMaxForceComponent_n = 10'000.0;
-// 2 kN·m: a 10 kN force at a 0.2 m lever, the same reasoning for moments.
-constexpr double kMaxMomentComponent_nm = 2'000.0;
+// Plausibility bounds of an external load, per world component: the motion files' (motion/input_limits.hpp).
+using motion::kMaxForceComponent_n;
+using motion::kMaxMomentComponent_nm;
 
 // A map of joint name -> degrees into `out` (radians); `limited` checks each joint's range of motion.
 void read_joint_map(const YamlInput& in, const YAML::Node& map, std::string_view what, bool limited,

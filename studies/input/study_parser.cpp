@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include <Eigen/Core>
 
@@ -16,6 +17,7 @@
 #include "models/joint_strength.hpp"
 #include "models/joint_table.hpp"
 #include "motion/csv_motion_file.hpp"
+#include "motion/input_limits.hpp"
 #include "motion/motion_file.hpp"
 #include "studies/input/anthropometry_ranges.hpp"
 #include "studies/input/builtin_studies.hpp"
@@ -418,6 +420,14 @@ void add_study_loads(const YamlInput& in, const YAML::Node& windows, motion::Mot
   }
 }
 
+// Whether `path` names something, a broken or looping symlink included: what it is, if it is no regular file,
+// is the reader's to say (motion/regular_file.hpp). The error_code forms: a symlink loop makes the throwing
+// ones raise a raw filesystem_error.
+bool names_something(const std::string& path) {
+  std::error_code ignored;
+  return std::filesystem::exists(path, ignored) || std::filesystem::is_symlink(path, ignored);
+}
+
 std::shared_ptr<const MotionPhase> parse_motion_phase(const YamlInput& in, const YAML::Node& node) {
   in.require_map(node, "motion",
                  {"file", "sg_window", "sg_order", "bvh_unit", "bvh_up", "bvh_mapping", "loads"});
@@ -432,7 +442,7 @@ std::shared_ptr<const MotionPhase> parse_motion_phase(const YamlInput& in, const
     if (builtin == nullptr)
       in.fail(file, "built-in study: no compiled-in clip '" + phase->file + "' (studies/clips/*.csv)");
     phase->file = "built-in:" + phase->file;
-  } else if (!std::filesystem::is_regular_file(phase->file)) {
+  } else if (!names_something(phase->file)) {
     in.fail(file, "motion file '" + phase->file + "' does not exist (paths are relative to the study file)");
   }
   if (node["sg_window"])
@@ -440,6 +450,11 @@ std::shared_ptr<const MotionPhase> parse_motion_phase(const YamlInput& in, const
   if (node["sg_order"])
     phase->smoother.order = static_cast<int>(in.count(node["sg_order"], "sg_order", 2, 6));
   motion::BvhOptions bvh;
+  // They shape the fit of a BVH file's angles; with a CSV they would be ignored silently.
+  for (const char* key : {"bvh_unit", "bvh_up", "bvh_mapping"})
+    if (node[key] && !motion::is_bvh_file_name(phase->file))
+      in.fail(node[key], std::string("motion.") + key + " applies to a .bvh motion file; '" + phase->file +
+                             "' is not one");
   try {
     if (node["bvh_unit"]) bvh.unit_m = motion::parse_bvh_unit_m(in.text(node["bvh_unit"], "bvh_unit"));
     if (node["bvh_up"]) bvh.up = motion::parse_bvh_up(in.text(node["bvh_up"], "bvh_up"));
@@ -504,9 +519,21 @@ void parse_phases(const YamlInput& in, const YAML::Node& node, TaskSpec& t) {
     in.fail(node["schedule"], "task.schedule and task.phases are exclusive: write the rest as a rest phase");
   if (!phases.IsSequence() || phases.size() == 0)
     in.fail(phases, "task.phases: expected a non-empty list of phases (hold, motion, rest)");
+  // Bounded before the phases are read: each motion phase holds its clip, its rates and its torques.
+  if (phases.size() > motion::kMaxTaskPhases)
+    in.fail(phases, "task.phases: " + std::to_string(phases.size()) + " phases; a cycle holds at most " +
+                        std::to_string(motion::kMaxTaskPhases) + " (docs/input_limits.md)");
+  std::size_t motion_frames = 0;
   for (const YAML::Node& entry : phases) {
     t.phases.push_back(parse_phase(in, entry));
     t.cycle_s += t.phases.back().duration_s;
+    if (t.phases.back().motion) motion_frames += t.phases.back().motion->clip.frame_count();
+    if (motion_frames > motion::kMaxMotionFrames)
+      in.fail(entry, "task.phases: with this phase the run would need the clips, rates and torques of " +
+                         std::to_string(motion_frames) + " frames (about " +
+                         compact(static_cast<double>(motion_frames) * motion::kBytesPerMotionFrame / 1e9) +
+                         " GB), beyond the limit of " + std::to_string(motion::kMaxMotionFrames) +
+                         " frames in all the motion phases of a cycle; use shorter or fewer clips");
   }
   if (t.cycle_s > kMaxDurationS)
     in.fail(phases, "task.phases last " + compact(t.cycle_s) + " s; expected at most a week");
@@ -609,7 +636,9 @@ Study load_study_file(const std::string& path) { return parse_study(read_text_fi
 namespace ergopop::studies {
 
 Study resolve_study(const std::string& file_or_name) {
-  if (std::filesystem::exists(file_or_name)) return load_study_file(file_or_name);
+  std::error_code ignored;  // a symlink loop: the reader says so (motion/regular_file.hpp)
+  if (std::filesystem::exists(file_or_name, ignored) || std::filesystem::is_symlink(file_or_name, ignored))
+    return load_study_file(file_or_name);
   std::string names;
   for (const BuiltinStudy& builtin : builtin_studies()) {
     if (builtin.name == file_or_name)

@@ -11,11 +11,12 @@
 #include <cstddef>
 #include <string>
 
+#include "motion/input_limits.hpp"
+
 namespace ergopop::studies {
 
-// A study file is a few kilobytes; this is far beyond any hand-written or generated one and keeps a file
-// given by mistake (a log, a disk image) from being read into memory.
-inline constexpr long long kMaxYamlFileBytes = 16LL * 1024 * 1024;
+// A study file is a few kilobytes: the limit of every text input file (motion/input_limits.hpp).
+inline constexpr long long kMaxYamlFileBytes = motion::kMaxTextFileBytes;
 // Studies nest five levels deep; the limit keeps a hostile file from exhausting the parser's stack.
 inline constexpr std::size_t kMaxYamlDepth = 64;
 

@@ -1,17 +1,14 @@
 #include "studies/input/yaml_input.hpp"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "motion/regular_file.hpp"
 #include "studies/input/decimal_number.hpp"
 #include "studies/input/input_error.hpp"
 #include "studies/input/yaml_document_rules.hpp"
@@ -160,23 +157,13 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file_name) {
 }
 
 std::string read_text_file(const std::string& path) {
-  // A FIFO would block the run until someone writes to it, a directory or a device reads as nothing or
-  // forever: only a regular file is a study or posture file (stat follows a symlink to its target).
-  struct stat info {};
-  if (::stat(path.c_str(), &info) != 0)
-    throw InputError(path + ": cannot open file for reading: " + std::strerror(errno));
-  if (!S_ISREG(info.st_mode))
-    throw InputError(path + ": not a regular file (a directory, FIFO or device); expected a YAML file");
-  if (info.st_size > kMaxYamlFileBytes)
-    throw InputError(path + ": " + std::to_string(info.st_size) + " bytes; an input file holds at most " +
-                     std::to_string(kMaxYamlFileBytes) + " bytes");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file for reading");
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  // A failure while reading a file that opened is the system's (I/O), not the input's.
-  if (in.bad()) throw std::runtime_error(path + ": error while reading the file");
-  return contents.str();
+  // Only a regular file of at most kMaxYamlFileBytes is a study or posture file (motion/regular_file.hpp, the
+  // one reader of every input file); a failure while reading a file that opened stays the system's (exit 1).
+  try {
+    return motion::read_regular_file(path, kMaxYamlFileBytes, "expected a YAML file");
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
 }
 
 YAML::Node load_yaml_file(const std::string& path) { return parse_yaml(read_text_file(path), path); }

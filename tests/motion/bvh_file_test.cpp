@@ -6,6 +6,8 @@
 
 #include <stdexcept>
 
+#include "motion/input_limits.hpp"
+
 namespace ergopop::motion {
 namespace {
 
@@ -59,8 +61,25 @@ TEST(BvhFile, MalformedFilesNameTheLineAndTheFault) {
        "clip.bvh:19: frame 1: 'nan' is not a finite number"},
       {two_nodes(ch, "Frames: 1\nFrame Time: 0.1\n1 2 3\n4 5 6\n"),
        "clip.bvh:20: more frames than the 1 of Frames:"},
-      {two_nodes(ch, "Frames: 0\nFrame Time: 0.1\n"), "clip.bvh:17: empty MOTION section"},
-      {two_nodes(ch, "Frames: 1\nFrame Time: 0\n1 2 3\n"), "clip.bvh:18: Frame Time must be > 0 s"},
+      {two_nodes(ch, "Frames: 0\nFrame Time: 0.1\n"), "clip.bvh:17: empty MOTION section (Frames: 0)"},
+      {two_nodes(ch, "Frames: -5\nFrame Time: 0.1\n"),
+       "clip.bvh:17: Frames: -5 is not a frame count; expected a whole number from 1 to 500000"},
+      {two_nodes(ch, "Frames: 1.5\nFrame Time: 0.1\n"), "clip.bvh:17: Frames: 1.5 is not a frame count"},
+      {two_nodes(ch, "Frames: 500001\nFrame Time: 0.1\n"), "clip.bvh:17: Frames: 500001 is not a frame"},
+      {two_nodes(ch, "Frames: 1\nFrame Time: 0\n1 2 3\n"),
+       "clip.bvh:18: Frame Time (s): 0 is outside [0.0001, 10]"},
+      {two_nodes(ch, "Frames: 1\nFrame Time: 1e-300\n1 2 3\n"), "clip.bvh:18: Frame Time (s): 1e-300 is"},
+      {two_nodes(ch, "Frames: 1\nFrame Time: 1e300\n1 2 3\n"), "clip.bvh:18: Frame Time (s): 1e300 is"},
+      {two_nodes(ch, "Frames: 1\nFrame Time: 0.1\n1 3601 3\n"),
+       "clip.bvh:19: frame 1, value 2: 3601 is outside ±3600 (a rotation, degrees)"},
+      {two_nodes("1 Xposition", "Frames: 1\nFrame Time: 0.1\n-1e300\n"),
+       "clip.bvh:19: frame 1, value 1: -1e300 is outside ±100000 (a position, in the file's unit)"},
+      {"HIERARCHY\nROOT Hips\n{\n  OFFSET 0 1e300 0\n}",
+       "clip.bvh:4: OFFSET: 1e300 is outside [-100000, 100000]"},
+      {two_nodes(ch, "Frames: 1\nFrame Time: 0.1\n1 2\x01 3\n"), "clip.bvh:19: frame 1: '2\\x01' is not"},
+      {std::string("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0") + '\0' + " 0\n}",
+       "clip.bvh:4: OFFSET: '0\\0' is not a finite number"},
+      {"\xEF\xBB\xBFHIERARCHY\n", "clip.bvh:1: expected 'HIERARCHY', found '<byte-order mark>HIERARCHY'"},
       {two_nodes("3 Zrotation Wrotation Yrotation", "Frames: 1\nFrame Time: 0.1\n1 2 3\n"),
        "clip.bvh:5: unknown channel 'Wrotation'"},
       {"HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n",
@@ -75,6 +94,30 @@ TEST(BvhFile, MalformedFilesNameTheLineAndTheFault) {
   for (const auto& [text, expected] : cases) {
     EXPECT_NE(error_of(text).find(expected), std::string::npos) << expected << " -> " << error_of(text);
   }
+}
+
+// A hierarchy of `depth` nested joints, the root with one channel, one End Site at the bottom, and one frame.
+std::string nested(std::size_t depth) {
+  std::string text = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
+  for (std::size_t k = 1; k < depth; ++k)
+    text += "JOINT J" + std::to_string(k) + "\n{\nOFFSET 0 1 0\nCHANNELS 0\n";
+  text += "End Site\n{\nOFFSET 0 1 0\n}\n";
+  for (std::size_t k = 0; k < depth; ++k) text += "}\n";
+  return text + "MOTION\nFrames: 1\nFrame Time: 0.1\n0\n";
+}
+
+// The reader keeps its own stack of open nodes: a 40,000-level file (1.6 MB), which overflowed the call stack
+// of the recursive reader (SIGSEGV), is refused at the first JOINT past the limit, on line 5 + 4 · 255 + 1 =
+// 1026 (the root takes 5 lines, each level 4), and the deepest allowed file reads with every node's parent
+// the one above it.
+TEST(BvhFile, DeepNestingIsRefusedWithoutRecursion) {
+  EXPECT_EQ(error_of(nested(40'000)),
+            "clip.bvh:1026: the hierarchy nests deeper than 256 levels; a skeleton is 10 to 25 levels deep");
+  const BvhFile deepest = parse_bvh(nested(kMaxBvhDepth), "clip.bvh");
+  ASSERT_EQ(deepest.nodes.size(), kMaxBvhDepth + 1);
+  for (std::size_t k = 1; k < deepest.nodes.size(); ++k) EXPECT_EQ(deepest.nodes[k].parent, int(k) - 1);
+  // The End Site at the bottom: 256 offsets of 1 above the root (the root's own offset is 0).
+  EXPECT_DOUBLE_EQ(bvh_positions(deepest, {0.0}).back().y(), double(kMaxBvhDepth));
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "motion/input_limits.hpp"
+
 namespace ergopop::motion {
 namespace {
 
@@ -57,6 +59,20 @@ TEST(CsvMotionFile, MalformedFilesNameTheLineAndTheFault) {
       {header + "0,1\n0.1\n", "clip.csv:3: expected 2 values (as the header), found 1"},
       {header + "0,1\n0.1,2,3\n", "clip.csv:3: expected 2 values (as the header), found 3"},
       {header + "0,1\n0.1,2\n0.1,3\n", "clip.csv:4: time_s 0.1 does not increase"},
+      {header + "0,1\n1e-300,2\n", "clip.csv:3: time_s 1e-300 does not increase by at least 0.0001 s"},
+      {header + "0,1\n0.00009,2\n", "clip.csv:3: time_s 0.00009 does not increase by at least"},
+      {header + "1e7,1\n", "clip.csv:2: column time_s: 1e7 is outside [-1e+06, 1e+06] s"},
+      // right_elbow_flexion's range is [0, 150] degrees (models/joint_table.cpp), 45 either side allowed.
+      {header + "0,195.5\n", "clip.csv:2: column right_elbow_flexion: 195.5 is outside [-45, 195] degrees"},
+      {header + "0,-45.5\n", "clip.csv:2: column right_elbow_flexion: -45.5 is outside [-45, 195]"},
+      {header + "0,1e300\n", "clip.csv:2: column right_elbow_flexion: 1e300 is outside"},
+      {"time_s,right_hand_force_z_n\n0,-1e9\n",
+       "clip.csv:2: column right_hand_force_z_n: -1e9 is outside [-10000, 10000] N"},
+      {"time_s,right_hand_moment_x_nm\n0,2001\n",
+       "clip.csv:2: column right_hand_moment_x_nm: 2001 is outside"},
+      {header + "0,1" + '\0' + "\n", "clip.csv:2: column right_elbow_flexion: '1\\0' is not a finite number"},
+      {"\xEF\xBB\xBFtime_s,right_elbow_flexion\n0,1\n",
+       "clip.csv:1: the first column must be time_s, not '<byte-order mark>time_s'"},
       {header + "0,1\n0.2,2\n0.1,3\n", "clip.csv:4: time_s 0.1 does not increase"},
       {header + "0,\n", "clip.csv:2: column right_elbow_flexion: '' is not a finite number"},
       {"time_s,right_elbow_flexon\n0,1\n",
@@ -72,6 +88,23 @@ TEST(CsvMotionFile, MalformedFilesNameTheLineAndTheFault) {
   for (const auto& [text, expected] : cases) {
     EXPECT_NE(error_of(text).find(expected), std::string::npos) << text << " -> " << error_of(text);
   }
+}
+
+// Every range check passes exactly at its bound: the edges of the elbow's widened range, the smallest step.
+TEST(CsvMotionFile, ValuesAtTheirBoundsAreRead) {
+  const MotionClip clip = parse_csv_motion(
+      "time_s,right_elbow_flexion,right_hand_force_z_n\n0,-45,-10000\n0.0001,195,10000\n", "clip.csv");
+  ASSERT_EQ(clip.frame_count(), 2U);
+  EXPECT_DOUBLE_EQ(clip.angle_rad[1](models::joint_index("right_elbow_flexion")), 195 * kRadPerDeg);
+}
+
+// More frames than kMaxMotionFrames are refused on the first frame past it, before the rest is read.
+TEST(CsvMotionFile, FramesPastTheLimitAreRefused) {
+  std::string text = "time_s,right_elbow_flexion\n";
+  text.reserve(16 * (kMaxMotionFrames + 2));
+  for (std::size_t i = 0; i <= kMaxMotionFrames; ++i) text += std::to_string(i) + ",1\n";
+  EXPECT_EQ(error_of(text),
+            "clip.csv:500002: more than 500000 frames; a motion file holds at most that many");
 }
 
 TEST(CsvMotionFile, MissingFileIsAnErrorNamingIt) {
