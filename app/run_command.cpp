@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/option_checks.hpp"
+#include "app/output_options.hpp"
 #include "reports/html_report.hpp"
 #include "reports/output_file.hpp"
 #include "reports/run_report.hpp"
@@ -57,8 +58,7 @@ void run(const RunArguments& args, const CLI::App& cmd) {
         "--output " + args.output +
         " is a directory: that writes one file per table and needs --format csv or json");
   // Before a long run: every target a single path names is refused now, not after it.
-  if (!args.output.empty() && !to_directory) reports::check_output_target(args.output, args.force);
-  if (!args.report.empty()) reports::check_output_target(args.report, args.force);
+  check_output_options(args.output, args.report, args.force, to_directory);
   studies::Study study = studies::resolve_study(args.study);
   if (cmd.count("--workers") > 0) study.workers = args.workers;
   if (cmd.count("--seed") > 0) study.seed = args.seed;

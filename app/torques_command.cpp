@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/option_checks.hpp"
+#include "app/output_options.hpp"
 #include "models/anthropometric_population.hpp"
 #include "models/body_model.hpp"
 #include "motion/motion_file.hpp"
@@ -57,8 +58,7 @@ RecordedMotion read_motion(const TorquesOptions& options) {
 }
 
 void run_torques(const TorquesOptions& options) {
-  if (!options.output.empty()) reports::check_output_target(options.output, options.force);
-  if (!options.report.empty()) reports::check_output_target(options.report, options.force);
+  check_output_options(options.output, options.report, options.force);
   const models::BodyModel body = models::BodyModel::build({options.stature_m, options.mass_kg});
   const auto [clip, rates] = read_motion(options);
   const models::BodySupport support = models::parse_body_support(options.support);
@@ -113,7 +113,15 @@ void add_torques_command(CLI::App& app) {
   cmd->add_option("--support", options->support,
                   "What carries the body: pelvis (fixed, default) or standing (the feet carry it)")
       ->check(CLI::IsMember({"pelvis", "standing"}));
-  cmd->callback([options] { run_torques(*options); });
+  cmd->callback([options, cmd] {
+    // The BVH options shape the fit of a BVH file's angles; given with a CSV they would be ignored silently.
+    const bool is_bvh = motion::is_bvh_file_name(options->motion_file);
+    for (const char* bvh_option : {"--bvh-unit", "--bvh-up", "--bvh-mapping"})
+      if (!is_bvh && cmd->count(bvh_option) > 0)
+        throw studies::InputError(std::string(bvh_option) + " applies to a .bvh motion file; " +
+                                  options->motion_file + " is not one");
+    run_torques(*options);
+  });
 }
 
 }  // namespace ergopop::app

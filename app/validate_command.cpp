@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/option_checks.hpp"
+#include "app/output_options.hpp"
 #include "reports/html_report.hpp"
 #include "reports/output_file.hpp"
 #include "reports/validation_report.hpp"
@@ -36,8 +37,7 @@ struct ValidateArguments {
 
 void validate(const ValidateArguments& args, const CLI::App& cmd) {
   // Before a long run: a refused target is refused now, not after it.
-  if (!args.output.empty()) reports::check_output_target(args.output, args.force);
-  if (!args.report.empty()) reports::check_output_target(args.report, args.force);
+  check_output_options(args.output, args.report, args.force);
   studies::Study study = studies::resolve_study(args.study);
   if (!study.validation)
     throw studies::InputError(study.source + ": the study has no validation section; expected one like " +
