@@ -3,11 +3,12 @@
 // under the exhausted rule, applied exactly (studies/runs/exhausted_percentiles.hpp): at each reporting time
 // t the workers exhausted by t (MET < t) rank below every capacity, the others by HS(t) = exp(−rate·t).
 //
-// HS(t) orders the workers by their decay rate at every t (the higher the rate, the lower HS(t)), so one sort
-// by rate serves every reporting time: the workers exhausted by t are taken out of that order (a Fenwick
-// tree of who is left, each worker removed once, at the first reporting time past its MET) and a percentile
-// reads the non-exhausted worker at its rank among those left. O(n log n) for the sort and the removals,
-// O(log n) per percentile and time; 12 bytes per worker while it runs.
+// HS(t) orders the workers left at t by their decay rate (the higher the rate, the lower HS(t)), so each
+// percentile is an order statistic of the rates of those left (MET ≥ t). One counting sort of the workers
+// into 2^16 monotone buckets of |rate| serves every time: a bucket's count of those left drops as its
+// workers are exhausted, the count passes a wanted rank in one bucket, and the value is selected among that
+// bucket's members left. No sort; 14 bytes per worker while it runs, and per reporting time a pass over the
+// buckets.
 #include <span>
 #include <vector>
 

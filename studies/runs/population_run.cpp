@@ -318,6 +318,13 @@ class PopulationRun {
     if (workers_ == 0) return summary;
     const auto reduction = [this](double rate) { return -std::expm1(-rate * duration_s_); };
     const auto hs_at = [](double t) { return [t](double rate) { return std::exp(-rate * t); }; };
+    // The closed form's HS(t) percentiles, one joint per task (each a pass per reporting time).
+    std::vector<std::vector<engine::ReportQuantiles>> held_capacities(evaluator_.joint_count());
+    if (exact_ && closed_form_)
+      engine::for_each_index(held_capacities.size(), options_, [&](std::size_t j) {
+        held_capacities[j] =
+            held_capacity_percentiles(stored_[j].met_s.values(), stored_[j].curve.values(), times_);
+      });
     for (std::size_t j = 0; j < evaluator_.joint_count(); ++j) {
       JointPopulation& out = summary.joints.emplace_back();
       out.label = evaluator_.model().joints()[j].label;
@@ -328,10 +335,7 @@ class PopulationRun {
         if (closed_form_) {
           out.met_s.percentiles = column[0]->percentiles();
           if (column[1]) out.reduction_at_end.percentiles = column[1]->percentiles(reduction);
-          engine::make_task_arena(options_).execute([&] {
-            out.normalized_strength =
-                held_capacity_percentiles(stored_[j].met_s.values(), stored_[j].curve.values(), times_);
-          });
+          out.normalized_strength = std::move(held_capacities[j]);
         } else {
           for (std::size_t c = 0; c < times_.size(); ++c)
             out.normalized_strength.push_back(column[c]->percentiles());
