@@ -23,9 +23,10 @@ inline void require_resistance(double m_min) {
   if (m_min <= 0.0) throw std::invalid_argument("fatigue resistance m must be > 0 minutes");
 }
 
+// f = +∞ is a worker without strength at the joint (a percentile S + zσ floored at 0,
+// models/joint_strength.hpp): the load cannot be held, as for any f ≥ 1. NaN and f < 0 are errors.
 inline void require_relative_load(double f) {
-  require_finite(f, "relative load f");
-  if (f < 0.0) throw std::invalid_argument("relative load f must be ≥ 0");
+  if (!(f >= 0.0)) throw std::invalid_argument("relative load f must be ≥ 0 (+inf: no strength)");
 }
 
 // Remaining capacity F_cem/MVC after a load whose time integral is `load_integral_s`
@@ -53,12 +54,14 @@ inline double met_s(double f, double m_min) {
   return shape * scale;
 }
 
-// Strength reduction 1 - F_cem(t)/MVC after holding constant f for t seconds.
+// Strength reduction 1 - F_cem(t)/MVC after holding constant f for t seconds; 1 for f = +∞.
 inline double reduction_after(double f, double t_s, double m_min) {
   require_relative_load(f);
   require_finite(t_s, "duration t");
   if (t_s < 0.0) throw std::invalid_argument("duration t must be ≥ 0 seconds");
   require_resistance(m_min);
+  // No strength: the capacity is gone at once (∞·0 would be NaN at t = 0).
+  if (std::isinf(f)) return 1.0;
   return -std::expm1(-f * t_s / (m_min * kSecondsPerMinute));
 }
 

@@ -42,7 +42,6 @@ TEST(MaMet, VanishingLoadGivesInfinityNotNan) {
 
 TEST(MaMet, RejectsNonFiniteOrNegativeInput) {
   EXPECT_THROW((void)met_s(kNan, 1.0), std::invalid_argument);
-  EXPECT_THROW((void)met_s(kInf, 1.0), std::invalid_argument);
   EXPECT_THROW((void)met_s(-0.1, 1.0), std::invalid_argument);
   EXPECT_THROW((void)met_s(0.3, kNan), std::invalid_argument);
   EXPECT_THROW((void)met_s(0.3, 0.0), std::invalid_argument);
@@ -60,6 +59,15 @@ TEST(MaCapacity, AtMetCapacityEqualsLoad) {
 TEST(MaCapacity, ReductionIsOneMinusCapacity) {
   EXPECT_NEAR(reduction_after(0.3047, 180.0, 0.7562), 1.0 - capacity_after(0.3047 * 180.0, 0.7562), 1e-15);
   EXPECT_EQ(reduction_after(0.0, 1e6, 0.7562), 0.0);
+}
+
+// f = +∞ is a worker whose strength percentile is floored at 0 (models/joint_strength.hpp): like any f ≥ 1
+// the load cannot be held (MET 0, eq. 3's f ≥ 1 branch) and the capacity is gone at once, even at t = 0,
+// where f·t would be ∞·0 = NaN.
+TEST(MaCapacity, NoStrengthCannotHoldTheLoad) {
+  EXPECT_EQ(met_s(kInf, 1.0), 0.0);
+  EXPECT_EQ(reduction_after(kInf, 180.0, 0.7562), 1.0);
+  EXPECT_EQ(reduction_after(kInf, 0.0, 0.7562), 1.0);
 }
 
 TEST(MaCapacity, RejectsBadInput) {
