@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "studies/input/input_error.hpp"
 
@@ -157,6 +158,15 @@ void write_output_file(const std::string& path, const std::string& contents, boo
     struct stat existing {};
     const bool replacing = force && look_at_target(path, existing);
     const mode_t mode = replacing ? (existing.st_mode & 07777) : new_file_mode();
+    // The replacement keeps the replaced file's owner and group, as an edit in place would (root may give
+    // it any owner; another user can only when the owner is theirs and the group one of theirs, and a
+    // replacement that would change hands is refused). Before fchmod: a change of owner clears set-id bits.
+    if (replacing && ::fchown(fd, existing.st_uid, existing.st_gid) != 0)
+      throw std::runtime_error(system_error(path,
+                                            "cannot keep the owner (uid " + std::to_string(existing.st_uid) +
+                                                ") and group (gid " + std::to_string(existing.st_gid) +
+                                                ") of the file it replaces",
+                                            errno));
     if (::fchmod(fd, mode) != 0)
       throw std::runtime_error(system_error(path, "cannot set the output file's mode", errno));
     write_all(fd, contents, path);

@@ -1,7 +1,8 @@
 // reports/output_file: the target checked before the run, the temporary file made by mkstemp (never through
 // a link placed beside the target), publication that never replaces without force, force only over regular
-// files and keeping their mode, and nothing left behind. Each case fails under the previous implementation
-// (a predictable ".<name>.tmp<pid>" opened with truncation, exists() before the run and rename() after it).
+// files and keeping their mode, owner and group, and nothing left behind. Each case fails under the previous
+// implementation (a predictable ".<name>.tmp<pid>" opened with truncation, exists() before the run and
+// rename() after it).
 #include "reports/output_file.hpp"
 
 #include <gtest/gtest.h>
@@ -131,6 +132,26 @@ TEST_F(OutputFileTest, ForceKeepsAPrivateFilePrivate) {
   EXPECT_EQ(read(target), "new\n");
   EXPECT_EQ(mode_of(target), static_cast<mode_t>(0600));
   EXPECT_TRUE(others({"private.md"}).empty());
+}
+
+// As root (the CI container), a file of another user (uid 12345, gid 23456) replaced with --force keeps its
+// owner and group; the previous implementation left it root's.
+TEST_F(OutputFileTest, ForceKeepsTheOwnerAndGroupOfAnotherUsersFile) {
+  const fs::path target = dir_ / "theirs.md";
+  { std::ofstream(target) << "old\n"; }
+  constexpr uid_t kOwner = 12345;
+  constexpr gid_t kGroup = 23456;
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to give the file to another user";
+  ASSERT_EQ(::chown(target.c_str(), kOwner, kGroup), 0);
+  fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  write_output_file(target.string(), "new\n", true);
+  EXPECT_EQ(read(target), "new\n");
+  struct stat info {};
+  ASSERT_EQ(::lstat(target.c_str(), &info), 0);
+  EXPECT_EQ(info.st_uid, kOwner);
+  EXPECT_EQ(info.st_gid, kGroup);
+  EXPECT_EQ(info.st_mode & 07777, static_cast<mode_t>(0640));
+  EXPECT_TRUE(others({"theirs.md"}).empty());
 }
 
 TEST_F(OutputFileTest, OfTwoConcurrentPublishesWithoutForceExactlyOneWins) {
