@@ -2,8 +2,9 @@
 # Installs what is missing, builds, and runs the whole test suite: the release build, the Debian packages
 # unpacked and run (scripts/check_package.sh), the ASan + UBSan build of the same tests, then libFuzzer on
 # the parsers. This is the README's test command and what CI runs. Each build's tests run in two tiers: the
-# quick one first, stopping at the first failure, then the tests labelled `slow` (the 3CC-table programs and
-# the whole-shift golden cases, tests/CMakeLists.txt and tests/case_corpus.cmake); one ctest line per tier.
+# quick one first, stopping at the first failure (in release twice, in shuffled order), then the tests
+# labelled `slow` (the 3CC-table programs, the whole-shift golden cases, the CSV frame limit:
+# tests/CMakeLists.txt and tests/case_corpus.cmake); one ctest line per tier.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
@@ -11,7 +12,8 @@ jobs=$(nproc)
 
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
-ctest --preset release -j "$jobs" -LE slow --stop-on-failure
+# Twice, in shuffled order: a file two tests share or an order dependence fails here, not at random.
+ctest --preset release -j "$jobs" -LE slow --stop-on-failure --schedule-random --repeat until-fail:2
 ctest --preset release -j "$jobs" -L slow
 bash scripts/check_package.sh build/release
 

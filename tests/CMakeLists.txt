@@ -27,7 +27,9 @@ set(test_layers
     "studies/runs=ergopop::studies_runs"
     "reports=ergopop::reports"
     "app=ergopop::reports")
+# csv_motion_file_test.cpp: FramesPastTheLimitAreRefused parses 500,001 frames (4.6 s in release).
 set(slow_test_files
+    motion/csv_motion_file_test.cpp
     studies/pipeline/joint_fatigue_evaluator_test.cpp
     studies/runs/scheduled_population_test.cpp)
 foreach(file ${slow_test_files})
