@@ -21,7 +21,7 @@ namespace ergopop::app {
 namespace {
 
 constexpr const char* kDefaultValidationStudy = "validation_40_workers";
-constexpr std::uint64_t kMaxCohorts = 100'000'000;
+constexpr std::uint64_t kMaxCohorts = studies::kMaxValidationCohorts;
 
 struct ValidateArguments {
   std::string study{kDefaultValidationStudy};
@@ -44,7 +44,7 @@ void validate(const ValidateArguments& args, const CLI::App& cmd) {
                               "the built-in " + kDefaultValidationStudy);
   if (cmd.count("--cohorts") > 0) study.validation->cohorts = args.cohorts;
   if (cmd.count("--seed") > 0) study.seed = args.seed;
-  studies::check_study_size(study, study.validation->cohorts * study.validation->cohort_size);
+  studies::check_validation_size(study);
   engine::RunOptions options;
   options.threads = args.threads;
   options.show_progress = !args.quiet;

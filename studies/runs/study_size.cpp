@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "engine/quantile_sketch.hpp"
@@ -15,6 +17,7 @@
 #include "studies/pipeline/joint_fatigue_evaluator.hpp"
 #include "studies/pipeline/task_load_history.hpp"
 #include "studies/runs/population_run.hpp"
+#include "studies/runs/validation.hpp"
 
 namespace ergopop::studies {
 
@@ -26,6 +29,8 @@ constexpr double kBytesPerValue = 8.0;
 constexpr double kSketchReservedValues = 4.5 * static_cast<double>(engine::kDefaultSketchCapacity);
 // Headroom left to the system and to what the estimate does not count (tables, buffers, the output text).
 constexpr double kUsableMemoryFraction = 0.75;
+// A cohort's outcome and its entry in one statistic's column and that column's sorted copy.
+constexpr double kBytesPerCohort = static_cast<double>(sizeof(CohortOutcome)) + 2.0 * kBytesPerValue;
 
 double physical_memory_bytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES);
@@ -110,6 +115,21 @@ void check_study_size(const Study& study, std::uint64_t workers) {
     throw InputError(study.source + ": the run would need about " + scientific(size.memory_bytes / 1e9) +
                      " GB (" + describe(size) + "), more than the " + scientific(memory / 1e9) +
                      " GB this machine can give it; use fewer workers or fewer reporting times");
+}
+
+void check_validation_size(const Study& study) {
+  if (!study.validation) throw std::invalid_argument("check_validation_size: the study has no validation");
+  const std::uint64_t cohorts = study.validation->cohorts;
+  const std::uint64_t size = study.validation->cohort_size;
+  if (size > 0 && cohorts > std::numeric_limits<std::uint64_t>::max() / size)
+    throw InputError(study.source + ": cohorts × cohort_size overflows the worker count");
+  if (cohorts > kMaxValidationCohorts)
+    throw InputError(study.source + ": the run would need about " +
+                     scientific(static_cast<double>(cohorts) * kBytesPerCohort / 1e9) + " GB for " +
+                     std::to_string(cohorts) + " cohorts' outcomes (" + scientific(kBytesPerCohort) +
+                     " B each), beyond the limit of " + std::to_string(kMaxValidationCohorts) +
+                     " cohorts; use fewer cohorts");
+  check_study_size(study, cohorts * size);
 }
 
 }  // namespace ergopop::studies

@@ -49,4 +49,14 @@ inline constexpr double kMaxThreeCompartmentSegments = 257.0 * 1000.0;
 // Throws studies::InputError naming the study, the estimate and the limit it exceeds.
 void check_study_size(const Study& study, std::uint64_t workers);
 
+// `validate` keeps every cohort's outcome (studies/runs/validation.hpp: 40 B) and one statistic's column of
+// them with its sorted copy (16 B), so its memory grows with the cohorts even where the workers' does not.
+// 10⁷ cohorts (0.56 GB) put the 2.5–97.5 % band of a statistic to within 0.02 % of its rank; more add
+// nothing a report can show.
+inline constexpr std::uint64_t kMaxValidationCohorts = 10'000'000;
+
+// The cohorts against kMaxValidationCohorts, then check_study_size for cohorts × cohort_size workers;
+// throws studies::InputError naming the study, what the run would need and the limit.
+void check_validation_size(const Study& study);
+
 }  // namespace ergopop::studies
