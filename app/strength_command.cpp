@@ -12,7 +12,10 @@
 #include "reports/strength_report.hpp"
 #include "studies/input/anthropometry_ranges.hpp"
 #include "studies/input/posture_file.hpp"
+#include "studies/input/reporting_times.hpp"
 #include "studies/input/study_parser.hpp"
+#include "studies/pipeline/phase_fatigue.hpp"
+#include "studies/pipeline/phase_task_model.hpp"
 #include "studies/pipeline/static_task_model.hpp"
 #include "studies/runs/percent_capable.hpp"
 
@@ -30,12 +33,21 @@ struct StrengthOptions {
   std::uint64_t workers = 100000;
 };
 
-// --study: the population's strengths at the study's posture, over its first `workers` workers.
+// --study: the population's strengths at the study's posture (a task of phases: at each worker's worst step
+// of the cycle), over its first `workers` workers.
 void run_study_strength(const StrengthOptions& options) {
   studies::Study study = studies::resolve_study(options.study);
   study.workers = options.workers;
-  const studies::StaticTaskModel model(study);
-  const std::vector<studies::CapableJoint> joints = studies::percent_capable(study, model, study.workers);
+  std::vector<studies::CapableJoint> joints;
+  if (study.task.phases.empty()) {
+    const studies::StaticTaskModel model(study);
+    joints = studies::percent_capable(study, model, study.workers);
+  } else {
+    const studies::PhaseTaskModel model(study);
+    const std::vector<double> times_s = studies::reporting_times(study.task);
+    const studies::PhaseFatigueEvaluator phases(study, model, times_s);
+    joints = studies::percent_capable_over_cycle(study, phases, study.workers);
+  }
   const std::string text = options.format == "json" ? reports::render_study_strength_json(study, joints)
                                                     : reports::render_study_strength_table(study, joints);
   reports::write_standard_output(text);

@@ -104,10 +104,13 @@ std::string render_study_strength_table(const studies::Study& study,
         fmt::format("{:<10} {:<21} {:<16} {:>9.1f} {:>8.1f} {:>8.1f} {:>8.1f} {:>8.1f} {:>12.2f} {:>8.2f}%\n",
                     c.label, c.action, c.model, c.strength_mean_nm, c.strength_sd_nm, c.strength_p5_nm,
                     c.strength_p50_nm, c.strength_p95_nm, c.torque_p50_nm, 100.0 * c.fraction_capable);
-  out +=
-      "\nEach worker's strength at the task posture for their sex, age, stature and mass (type-7 "
-      "percentiles "
-      "over the workers); capable = share with strength > the torque the task requires of them.\n";
+  out += study.task.phases.empty()
+             ? "\nEach worker's strength at the task posture for their sex, age, stature and mass (type-7 "
+               "percentiles over the workers); capable = share with strength > the torque the task requires "
+               "of them.\n"
+             : "\nEach worker's strength and required torque at their worst step of the cycle (the largest "
+               "torque/strength) for their sex, age, stature and mass (type-7 percentiles over the workers); "
+               "capable = share with strength > torque at every step.\n";
   if (std::any_of(joints.begin(), joints.end(), is_composite))
     out += fmt::format(
         "harbo_2012_angle: Harbo 2012's level and spread x {}, normalised to 1 at Harbo's test "

@@ -17,30 +17,18 @@ double quantile_of_sorted(const std::vector<double>& sorted, double p) {
   return engine::type7_interpolate(sorted[at.low_rank], sorted[at.high_rank], at.fraction);
 }
 
-}  // namespace
-
-std::vector<CapableJoint> percent_capable(const Study& study, const StaticTaskModel& model,
-                                          std::uint64_t workers) {
+// The joints with a published strength, and per worker and joint the strength and required torque, stored
+// for the exact percentiles; `evaluate(i, k, strength, torque)` gives worker i's at the k-th.
+template <typename Evaluate>
+std::vector<CapableJoint> summarize(const Study& study, const std::vector<std::size_t>& published,
+                                    std::uint64_t workers, Evaluate evaluate) {
   std::vector<CapableJoint> out;
-  std::vector<std::size_t> published;
-  for (std::size_t j = 0; j < model.joints().size(); ++j)
-    if (model.joints()[j].published) published.push_back(j);
-  if (published.empty() || workers == 0) return out;
-  const WorkerSampler sampler(study, model);
   std::vector<std::vector<double>> strength(published.size(), std::vector<double>(workers));
   std::vector<std::vector<double>> torque(published.size(), std::vector<double>(workers));
   std::vector<std::uint64_t> capable(published.size(), 0);
-  WorkerDraws w;
   for (std::uint64_t i = 0; i < workers; ++i) {
-    sampler.draw(i, w);
     for (std::size_t k = 0; k < published.size(); ++k) {
-      const ReportedJoint& joint = model.joints()[published[k]];
-      const double s = models::strength_at_percentile(
-          joint.worker_strength(w.sex, w.age_years, w.stature_m, w.mass_kg), w.strength_z[joint.action_slot]);
-      const double t = std::abs(joint.torque_nm(w.stature_m, w.mass_kg));
-      strength[k][i] = s;
-      torque[k][i] = t;
-      if (s > t) ++capable[k];
+      if (evaluate(i, k, strength[k][i], torque[k][i])) ++capable[k];
     }
   }
   for (std::size_t k = 0; k < published.size(); ++k) {
@@ -68,6 +56,66 @@ std::vector<CapableJoint> percent_capable(const Study& study, const StaticTaskMo
     out.push_back(std::move(c));
   }
   return out;
+}
+
+std::vector<std::size_t> published_joints(const StaticTaskModel& model) {
+  std::vector<std::size_t> published;
+  for (std::size_t j = 0; j < model.joints().size(); ++j)
+    if (model.joints()[j].published) published.push_back(j);
+  return published;
+}
+
+}  // namespace
+
+std::vector<CapableJoint> percent_capable(const Study& study, const StaticTaskModel& model,
+                                          std::uint64_t workers) {
+  const std::vector<std::size_t> published = published_joints(model);
+  if (published.empty() || workers == 0) return {};
+  const WorkerSampler sampler(study, model);
+  WorkerDraws w;
+  std::uint64_t drawn = workers;  // the worker in `w`
+  return summarize(study, published, workers, [&](std::uint64_t i, std::size_t k, double& s, double& t) {
+    if (drawn != i) sampler.draw(i, w);
+    drawn = i;
+    const ReportedJoint& joint = model.joints()[published[k]];
+    s = models::strength_at_percentile(joint.worker_strength(w.sex, w.age_years, w.stature_m, w.mass_kg),
+                                       w.strength_z[joint.action_slot]);
+    t = std::abs(joint.torque_nm(w.stature_m, w.mass_kg));
+    return s > t;
+  });
+}
+
+std::vector<CapableJoint> percent_capable_over_cycle(const Study& study, const PhaseFatigueEvaluator& phases,
+                                                     std::uint64_t workers) {
+  const PhaseTaskModel& model = phases.model();
+  const std::vector<std::size_t> published = published_joints(model.strengths());
+  if (published.empty() || workers == 0) return {};
+  const WorkerSampler sampler(study, model.strengths());
+  WorkerDraws w;
+  std::uint64_t drawn = workers;
+  return summarize(study, published, workers, [&](std::uint64_t i, std::size_t k, double& s, double& t) {
+    if (drawn != i) sampler.draw(i, w);
+    drawn = i;
+    const std::size_t j = published[k];
+    const TorqueCoefficients body = body_factors(w.stature_m, w.mass_kg);
+    double worst_f = 0.0;
+    s = 0.0;
+    t = 0.0;
+    for (const CycleSegment& segment : model.segments(j)) {
+      if (segment.rest) continue;
+      for (std::size_t step = segment.first_step; step < segment.end_step; ++step) {
+        const double f = phases.relative_load(j, step, w);
+        if (f <= worst_f) continue;  // a loaded step of joint j has f > 0 (PhaseTaskModel::segments(j))
+        const TorqueCoefficients& c = model.coefficients(j)[step];
+        double torque_nm = 0.0;
+        for (std::size_t term = 0; term < c.size(); ++term) torque_nm += c[term] * body[term];
+        worst_f = f;
+        t = std::abs(torque_nm);
+        s = std::isinf(f) ? 0.0 : t / f;
+      }
+    }
+    return worst_f < 1.0;
+  });
 }
 
 }  // namespace ergopop::studies

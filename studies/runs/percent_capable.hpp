@@ -5,11 +5,17 @@
 // 95th percentile strengths and required torques. Computed over the same workers and draws as the run
 // (studies/pipeline/worker_sampler.hpp), one worker after another: the result does not depend on threads.
 // Calibrated joints are not listed: their strength is set from the task, not measured.
+//
+// A task of phases (percent_capable_over_cycle): a worker is capable at a joint when they can hold every
+// step of the cycle, i.e. S > |τ| at their worst step (the largest f = |τ|/S over the loaded steps,
+// PhaseFatigueEvaluator::relative_load); the strength and required torque listed are those of that worst
+// step (for a strength that does not change with the posture, the worker's one strength).
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "studies/input/study.hpp"
+#include "studies/pipeline/phase_fatigue.hpp"
 #include "studies/pipeline/static_task_model.hpp"
 
 namespace ergopop::studies {
@@ -35,5 +41,7 @@ inline constexpr std::uint64_t kCapableWorkerLimit = 20'000'000;
 // Empty when no joint has a published strength.
 std::vector<CapableJoint> percent_capable(const Study& study, const StaticTaskModel& model,
                                           std::uint64_t workers);
+std::vector<CapableJoint> percent_capable_over_cycle(const Study& study, const PhaseFatigueEvaluator& phases,
+                                                     std::uint64_t workers);
 
 }  // namespace ergopop::studies
