@@ -3,6 +3,8 @@
 // Harbo 2012's times the shape, checked by hand (tests/models/single_subject_torque_angle_test.cpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_command.hpp"
@@ -26,10 +28,20 @@ TEST(Harbo2012AngleCommand, PersonStrengthAtThePosturesElbowAngle) {
   EXPECT_EQ(elbow[2]["shape"], kLabel);
   EXPECT_EQ(elbow[2]["joint"], "right_elbow_flexion");
   EXPECT_NEAR(elbow[2]["angle_deg"].get<double>(), 45.0, 1e-9);
-  // Harbo isometric: −23.8 − 0.13·40 + 22·1.80 + 0.51·80 = 51.4 N·m, SD 12.3; shape at 45°: 1.052098.
-  EXPECT_NEAR(elbow[1]["mean_nm"].get<double>(), 51.4, 1e-9);
-  EXPECT_NEAR(elbow[2]["mean_nm"].get<double>(), 51.4 * 1.052098, 1e-4);
-  EXPECT_NEAR(elbow[2]["sd_nm"].get<double>(), 12.3 * 1.052098, 1e-4);
+  // Harbo isometric: −23.8 − 0.13·40 + 22·1.80 + 0.51·80 = 51.4 N·m, SD 12.3; shape at 45°: 1.052098. The
+  // mean printed is that of the strength floored at 0 (models/strength_moments.hpp), by hand
+  // μ·Φ(μ/σ) + σ·φ(μ/σ) = 51.4000392 N·m: Harbo's residual SD puts 1.5·10⁻⁵ of the mass below 0.
+  const double z = 51.4 / 12.3;
+  const double floored_mean =
+      51.4 * 0.5 * std::erfc(-z / std::sqrt(2.0)) + 12.3 * std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
+  EXPECT_NEAR(floored_mean, 51.4000392, 1e-7);
+  EXPECT_NEAR(elbow[1]["mean_nm"].get<double>(), floored_mean, 1e-9);
+  // Its SD: E[Y²] = (μ² + σ²)·Φ(μ/σ) + μσ·φ(μ/σ), less the squared mean.
+  const double floored_square = (51.4 * 51.4 + 12.3 * 12.3) * 0.5 * std::erfc(-z / std::sqrt(2.0)) +
+                                51.4 * 12.3 * std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
+  const double floored_sd = std::sqrt(floored_square - floored_mean * floored_mean);
+  EXPECT_NEAR(elbow[2]["mean_nm"].get<double>(), floored_mean * 1.052098, 1e-4);
+  EXPECT_NEAR(elbow[2]["sd_nm"].get<double>(), floored_sd * 1.052098, 1e-4);
   bool cited = false;
   for (const auto& s : doc["sources"])
     cited = cited || s.get<std::string>().find(kLabel) != std::string::npos;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "studies/input/study_parser.hpp"
@@ -32,7 +33,7 @@ double type7(const std::vector<double>& sorted, double p) {
 struct JointBruteForce {
   std::vector<double> met_s;
   std::vector<double> reduction;        // sustaining workers
-  std::vector<std::vector<double>> hs;  // per reporting time, every worker
+  std::vector<std::vector<double>> hs;  // per reporting time, every worker; −∞ once exhausted (MET < t)
 };
 
 TEST(PopulationPercentiles, EqualSortedBruteForceForEveryOutput) {
@@ -56,7 +57,9 @@ TEST(PopulationPercentiles, EqualSortedBruteForceForEveryOutput) {
       brute[j].met_s.push_back(o.met_s);
       if (o.met_s >= duration_s) brute[j].reduction.push_back(-std::expm1(-o.decay_rate_per_s * duration_s));
       for (std::size_t t = 0; t < summary.time_s.size(); ++t)
-        brute[j].hs[t].push_back(std::exp(-o.decay_rate_per_s * summary.time_s[t]));
+        brute[j].hs[t].push_back(o.met_s < summary.time_s[t]
+                                     ? -std::numeric_limits<double>::infinity()
+                                     : std::exp(-o.decay_rate_per_s * summary.time_s[t]));
     }
   }
 
@@ -76,7 +79,8 @@ TEST(PopulationPercentiles, EqualSortedBruteForceForEveryOutput) {
       EXPECT_EQ(out.reduction_at_end.percentiles[i], type7(b.reduction, p))
           << out.label << " reduction p = " << p;
       // The exhausted rule (studies/runs/exhausted_percentiles.hpp): "exhausted" (NaN) when the type-7
-      // lower rank is among the workers exhausted by t (MET < t), else every worker's HS at that rank.
+      // lower rank is among the workers exhausted by t (MET < t), who rank below every capacity (−∞ in the
+      // sorted array), else the HS at that rank.
       for (std::size_t t = 0; t < b.hs.size(); ++t) {
         const auto exhausted = static_cast<double>(std::count_if(
             b.met_s.begin(), b.met_s.end(), [&](double met) { return met < summary.time_s[t]; }));
