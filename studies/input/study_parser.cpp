@@ -367,6 +367,19 @@ ValidationSpec parse_validation(const YamlInput& in, const YAML::Node& node,
                       m["reduction_max"].Scalar() +
                       "]; a mean cannot exceed the maximum or fall below the minimum of the same cohort");
   v.measured.not_sustaining = in.count(in.required(m, "not_sustaining"), "not_sustaining", 0, v.cohort_size);
+  // Bhatia & Davis (2000, Am. Math. Monthly 107:353): values in [min, max] with mean μ have a variance of at
+  // most (max − μ)(μ − min); a sample SD of n values (n − 1 in the denominator) at most √(n/(n − 1)) times
+  // that.
+  const double sustaining = std::max(2.0, static_cast<double>(v.cohort_size - v.measured.not_sustaining));
+  const double largest_sd =
+      std::sqrt((v.measured.reduction_max - v.measured.reduction_mean) *
+                (v.measured.reduction_mean - v.measured.reduction_min) * sustaining / (sustaining - 1.0));
+  if (v.measured.reduction_sd > largest_sd)
+    in.fail(m["reduction_sd"], "validation.measured.reduction_sd " + m["reduction_sd"].Scalar() +
+                                   " is more than values in [reduction_min, reduction_max] with mean " +
+                                   "reduction_mean can spread (at most " + std::to_string(largest_sd) +
+                                   " for " + std::to_string(static_cast<long long>(sustaining)) +
+                                   " sustaining workers)");
   return v;
 }
 

@@ -75,7 +75,11 @@ void check_text_bytes(const std::string& text, const std::string& file) {
 // Walks the parser's events: one frame per open mapping or sequence.
 class DocumentRules : public YAML::EventHandler {
  public:
-  explicit DocumentRules(const std::string& file) : file_(file) {}
+  DocumentRules(const std::string& file, const std::string& text) : file_(file), text_(text) {
+    line_starts_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_starts_.push_back(i + 1);
+  }
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     if (++documents_ > 1)
@@ -95,6 +99,7 @@ class DocumentRules : public YAML::EventHandler {
                 const std::string& text) override {
     check_anchor(mark, anchor);
     check_tag(mark, tag);
+    if (tag == "!") check_quote_closes_on_its_line(mark);
     for (const char c : text)
       if (is_refused_control(static_cast<unsigned char>(c)))
         throw InputError(at(file_, mark) + ": control character in '" + printable(text) +
@@ -136,6 +141,35 @@ class DocumentRules : public YAML::EventHandler {
                        "' is not used in study or posture files; write the value alone");
   }
 
+  // A quoted value closes on the line it opens: YAML lets a quoted scalar run over lines, so a forgotten
+  // closing quote would swallow the keys after it and surface as a missing key far away. Block scalars
+  // (`>`, `|`) are the way to write a long text.
+  void check_quote_closes_on_its_line(const YAML::Mark& mark) const {
+    const auto line = static_cast<std::size_t>(mark.line);
+    if (mark.is_null() || line >= line_starts_.size()) return;
+    const std::size_t begin = line_starts_[line];
+    const std::size_t end = line + 1 < line_starts_.size() ? line_starts_[line + 1] - 1 : text_.size();
+    const std::size_t open_at = begin + static_cast<std::size_t>(mark.column);
+    if (open_at >= end) return;
+    const char quote = text_[open_at];
+    if (quote != '"' && quote != '\'') return;
+    for (std::size_t i = open_at + 1; i < end; ++i) {
+      if (quote == '"' && text_[i] == '\\') {
+        ++i;  // an escaped character, \" among them
+        continue;
+      }
+      if (text_[i] != quote) continue;
+      if (quote == '\'' && i + 1 < end && text_[i + 1] == '\'') {
+        ++i;  // '' is a quote inside a single-quoted value
+        continue;
+      }
+      return;
+    }
+    throw InputError(at(file_, mark) +
+                     ": the quoted value opened here is not closed on its line; expected a " + "closing " +
+                     quote + " before the end of the line (a long text is a block scalar, > or |)");
+  }
+
   // A scalar or null completes a value or, in a mapping expecting a key, is the key.
   void value(const YAML::Mark& mark, const std::string& text) {
     if (frames_.empty()) return;
@@ -167,6 +201,8 @@ class DocumentRules : public YAML::EventHandler {
   }
 
   const std::string& file_;
+  const std::string& text_;
+  std::vector<std::size_t> line_starts_;  // the offset of each line's first byte
   int documents_ = 0;
   std::vector<Frame> frames_;
 };
@@ -176,7 +212,7 @@ class DocumentRules : public YAML::EventHandler {
 void check_yaml_document(const std::string& text, const std::string& file_name) {
   check_text_bytes(text, file_name);
   std::istringstream stream(text);
-  DocumentRules rules(file_name);
+  DocumentRules rules(file_name, text);
   try {
     YAML::Parser parser(stream);
     while (parser.HandleNextDocument(rules)) {

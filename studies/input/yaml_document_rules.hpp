@@ -6,6 +6,7 @@
 //   - exactly one document (a second `---` document would otherwise be ignored silently);
 //   - no key twice in one mapping (yaml-cpp keeps the first and drops the second silently); both lines named;
 //   - only plain keys, no anchors, aliases or explicit tags (an alias can repeat a subtree without limit);
+//   - a quoted value closes on the line it opens (a forgotten quote would swallow the keys after it);
 //   - nesting at most kMaxYamlDepth deep.
 // Each violation throws studies::InputError "file:line:col: ..." (1-based).
 #include <cstddef>

@@ -68,3 +68,21 @@ TEST(YamlDocumentRules, NestingIsBounded) {
 
 }  // namespace
 }  // namespace ergopop::studies
+
+namespace ergopop::studies {
+namespace {
+
+TEST(YamlDocumentRules, RefusesAQuoteLeftOpenWhereItOpens) {
+  // Without the rule the quoted value runs on to the end of the file and the study reports a missing key.
+  EXPECT_EQ(error_of("name: \"abc\ntask:\n  duration_s: 10\n")
+                .rfind("f.yaml:1:7: the quoted value opened here is not closed on its line", 0),
+            0U);
+  EXPECT_EQ(error_of("a: 1\nname: 'abc\nb: 2'\n").rfind("f.yaml:2:7: the quoted value opened here", 0), 0U);
+  // Closed quotes with an escaped \" or a doubled '' inside, a quoted key, and a block scalar spanning lines
+  // with an apostrophe in it are all accepted.
+  EXPECT_EQ(error_of("name: 'it''s'\ndescription: \"a \\\" b\"\n\"key\": 1\ntext: >\n  it's long\n  text\n"),
+            "");
+}
+
+}  // namespace
+}  // namespace ergopop::studies
