@@ -13,8 +13,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   static const ergopop::motion::BvhFile skeleton = ergopop::motion::parse_bvh(
-      "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 0\nJOINT Spine\n{\nOFFSET 0 10 0\nCHANNELS 0\n"
-      "End Site\n{\nOFFSET 0 10 0\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n\n",
+      "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nJOINT Spine\n{\n"
+      "OFFSET 0 10 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 10 0\n}\n}\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 0 0 0\n",
       "skeleton.bvh");
   try {
     const ergopop::motion::BvhMapping mapping = ergopop::motion::parse_bvh_mapping(text, "fuzz_mapping.txt");
