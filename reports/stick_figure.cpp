@@ -48,22 +48,19 @@ void draw_view(std::string& out, const View& v, const std::string& title,
   out += fmt::format(
       "<path class=\"floor\" d=\"M{} {}L{} {}\" stroke=\"rgb(150,150,150)\" stroke-width=\"1\"/>\n",
       num(v.offset_x + 20), num(v.height - 30), num(v.offset_x + kViewWidth - 20), num(v.height - 30));
-  std::string d;
-  for (const SegmentLine& s : lines)
-    d += fmt::format("M{} {}L{} {}", num(v.x(s.start_m)), num(v.y(s.start_m)), num(v.x(s.end_m)),
-                     num(v.y(s.end_m)));
-  out += fmt::format(
-      "<path class=\"segments\" d=\"{}\" stroke=\"black\" stroke-width=\"4\" stroke-linecap=\"round\" "
-      "fill=\"none\"/>\n",
-      d);
-  std::string g;
-  for (const SegmentLine& s : girdles)
-    g += fmt::format("M{} {}L{} {}", num(v.x(s.start_m)), num(v.y(s.start_m)), num(v.x(s.end_m)),
-                     num(v.y(s.end_m)));
-  out += fmt::format(
-      "<path class=\"girdles\" d=\"{}\" stroke=\"black\" stroke-width=\"4\" stroke-linecap=\"round\" "
-      "fill=\"none\"/>\n",
-      g);
+  // The segments and the girdles that join them to the trunk: one black path each, told apart by class.
+  const auto draw_lines = [&](const char* css_class, const std::vector<SegmentLine>& segments) {
+    std::string d;
+    for (const SegmentLine& s : segments)
+      d += fmt::format("M{} {}L{} {}", num(v.x(s.start_m)), num(v.y(s.start_m)), num(v.x(s.end_m)),
+                       num(v.y(s.end_m)));
+    out += fmt::format(
+        "<path class=\"{}\" d=\"{}\" stroke=\"black\" stroke-width=\"4\" stroke-linecap=\"round\" "
+        "fill=\"none\"/>\n",
+        css_class, d);
+  };
+  draw_lines("segments", lines);
+  draw_lines("girdles", girdles);
   const models::Segment& head = body.segment("head");
   const Eigen::Vector3d head_centre =
       poses[head.joint].origin_m + poses[head.joint].rotation * head.com_local_m;
