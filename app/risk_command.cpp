@@ -44,9 +44,9 @@ void run_risk(const RiskOptions& options) {
 
 void add_risk_command(CLI::App& app) {
   auto options = std::make_shared<RiskOptions>();
-  auto* cmd = app.add_subcommand(
-      "risk",
-      "One worker at one posture: L5/S1 compression and shear against the NIOSH limits (3400 N, 6400 N)");
+  auto* cmd = app.add_subcommand("risk",
+                                 "One worker at one posture: L5/S1 compression and shear against the NIOSH "
+                                 "back compression design and upper limits");
   cmd->add_option("--posture", options->posture_file,
                   "YAML posture file: posture_deg, velocity_deg_s, acceleration_deg_s2, loads")
       ->required();
