@@ -15,6 +15,11 @@
 // The d terms come from three weightless, unloaded Newton-Euler evaluations on unit-stature bodies of mass
 // 1, 2 and 3 kg (τ = M d₁ + M² d₂ + M³ d₃, a 3×3 Vandermonde system); a worker's torques are then a few
 // multiply-adds per joint. Full Newton-Euler stays the reference route (tests hold the two equal).
+//
+// Standing, as in the static basis: τ = τ₀ + s·Δτ with s = H·F_Rz / H·F_z, each of τ₀, Δτ, H·F_Rz and H·F_z
+// the six terms above (the inertial forces ∝ M·H, so H·F_z's inertial part is M·H²·d₁; the lever rule's
+// inertial moments over the feet's spacing give the three d terms).
+#include <array>
 #include <span>
 
 #include "models/static_torque_basis.hpp"
@@ -29,26 +34,56 @@ class DynamicTorqueBasis {
   DynamicTorqueBasis(const JointVector& q, const JointVector& qd, const JointVector& qdd,
                      std::span<const LoadSpec> loads, BodySupport support = BodySupport::pelvis);
 
-  // Torques (N·m, sense of q, Table 1 order) for a worker of this stature and mass. No checks: hot path.
-  [[nodiscard]] JointVector torques(double stature_m, double mass_kg) const {
-    const double m_h2 = mass_kg * stature_m * stature_m;
-    const double m2_per_h = mass_kg * mass_kg / stature_m;
+  // The inertial body factors M·H², M²/H, M³/H⁴.
+  [[nodiscard]] static std::array<double, 3> inertial_factors(double stature_m, double mass_kg) {
     const double h2 = stature_m * stature_m;
-    const double m3_per_h4 = mass_kg * mass_kg * mass_kg / (h2 * h2);
-    return held_.torques(stature_m, mass_kg) + m_h2 * inertial_m_h2_ + m2_per_h * inertial_m2_per_h_ +
-           m3_per_h4 * inertial_m3_per_h4_;
+    return {mass_kg * h2, mass_kg * mass_kg / stature_m, mass_kg * mass_kg * mass_kg / (h2 * h2)};
   }
 
-  [[nodiscard]] const StaticTorqueBasis& held() const { return held_; }              // a, b, c
-  [[nodiscard]] const JointVector& inertial_m_h2() const { return inertial_m_h2_; }  // d₁, N·m/(kg·m²)
-  [[nodiscard]] const JointVector& inertial_m2_per_h() const { return inertial_m2_per_h_; }    // d₂
-  [[nodiscard]] const JointVector& inertial_m3_per_h4() const { return inertial_m3_per_h4_; }  // d₃
+  // The right foot's share of the couples F_Rz / F_z; 0 unless standing. No checks: hot path.
+  [[nodiscard]] double couple_share(double stature_m, double mass_kg) const {
+    if (!held_.standing()) return 0.0;
+    const std::array<double, 3> f = inertial_factors(stature_m, mass_kg);
+    double right = held_.right_vertical().times_stature(stature_m, mass_kg);
+    double total = held_.total_vertical().times_stature(stature_m, mass_kg);
+    for (int k = 0; k < 3; ++k) {
+      right += f[k] * right_vertical_[k];
+      total += f[k] * total_vertical_[k];
+    }
+    return right / total;
+  }
+
+  // Torques (N·m, sense of q, Table 1 order) for a worker of this stature and mass. No checks: hot path.
+  [[nodiscard]] JointVector torques(double stature_m, double mass_kg) const {
+    const std::array<double, 3> f = inertial_factors(stature_m, mass_kg);
+    JointVector tau = stature_m * (mass_kg * held_.gravity_per_m_kg() + held_.force_per_m()) +
+                      held_.moment() + f[0] * inertial_[0] + f[1] * inertial_[1] + f[2] * inertial_[2];
+    if (held_.standing()) {
+      const JointVector shift =
+          stature_m * (mass_kg * held_.shift_gravity_per_m_kg() + held_.shift_force_per_m()) +
+          held_.shift_moment() + f[0] * shift_inertial_[0] + f[1] * shift_inertial_[1] +
+          f[2] * shift_inertial_[2];
+      tau += couple_share(stature_m, mass_kg) * shift;
+    }
+    return tau;
+  }
+
+  // a, b, c, their shift and the vertical forces' static terms (standing: τ₀ at s = 0).
+  [[nodiscard]] const StaticTorqueBasis& held() const { return held_; }
+  [[nodiscard]] const JointVector& inertial_m_h2() const { return inertial_[0]; }      // d₁, N·m/(kg·m²)
+  [[nodiscard]] const JointVector& inertial_m2_per_h() const { return inertial_[1]; }  // d₂
+  [[nodiscard]] const JointVector& inertial_m3_per_h4() const { return inertial_[2]; }  // d₃
+  // Standing: Δτ's d₁, d₂, d₃, and H·F_Rz's and H·F_z's (zero otherwise).
+  [[nodiscard]] const std::array<JointVector, 3>& shift_inertial() const { return shift_inertial_; }
+  [[nodiscard]] const std::array<double, 3>& right_vertical_inertial() const { return right_vertical_; }
+  [[nodiscard]] const std::array<double, 3>& total_vertical_inertial() const { return total_vertical_; }
 
  private:
   StaticTorqueBasis held_;
-  JointVector inertial_m_h2_;
-  JointVector inertial_m2_per_h_;
-  JointVector inertial_m3_per_h4_;
+  std::array<JointVector, 3> inertial_;
+  std::array<JointVector, 3> shift_inertial_{JointVector::Zero(), JointVector::Zero(), JointVector::Zero()};
+  std::array<double, 3> right_vertical_{};
+  std::array<double, 3> total_vertical_{};
 };
 
 }  // namespace ergopop::models

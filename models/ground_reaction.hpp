@@ -15,24 +15,28 @@
 //      symmetric stance);
 //   3. the rest of the moment, about the line through the two feet ("pitch", the centre of pressure moving
 //      forward or back under the feet) and about the vertical (the free moment), shared as couples in the
-//      proportion the body's own weight is shared: s to the right foot, 1 − s to the left, with s the lever
-//      rule of the body's centre of mass between the contact points (models::body_weight_share_right,
-//      clamped to [0, 1]). Without external loads each foot then carries the couple in proportion to its
-//      vertical force, so both centres of pressure lie the same distance ahead of their foot's centre as
-//      the whole body's does ahead of the feet's line: on the feet whenever the whole body's is. Halving
-//      the couple instead (the former rule) put the lightly loaded foot's centre of pressure off the foot in
-//      an asymmetric stance (756 N on one foot, 116 N on the other: 11 cm from its centre for 3 cm of
-//      whole-body offset, 19 cm, beyond the toe, for 5 cm).
-// Every step is linear in (F, M_O) with coefficients set by the contact points and the posture's mass
-// distribution alone (s depends on where the segments are, not on the worker's mass, stature or loads), so
-// the torques stay in the static basis's family τ = H(M a + b) + c and the dynamic basis's d terms
-// (models/static_torque_basis.hpp, models/dynamic_torque_basis.hpp). Moving both contact points fore and aft
-// together does not change any leg torque (the couples absorb it); only their lateral positions matter.
-// Limits: external loads and inertial forces move the vertical forces but not s, so with a large one-sided
-// load a centre of pressure can still leave its foot (no check); no check that both vertical forces push (a
-// centre of mass outside the feet gives one foot a pull); no friction cone; the feet are taken where the
-// posture puts them, flat on a level floor or not.
+//      proportion the vertical force is shared: s = F_Rz / F_z to the right foot, 1 − s to the left
+//      (vertical_share_right). Each foot's centre of pressure is then the same distance from its contact
+//      point as the whole body's is from the feet's line, C_h / F_z, whatever the loads: with feet of the
+//      same size both are on their feet exactly when the whole body's centre of pressure is within one
+//      foot's extent of the line, and no other split can then do better (Σ F_kz·o_k = C_h bounds the
+//      offsets o_k: if |C_h / F_z| exceeds a foot's half-length, one centre of pressure must leave its
+//      foot; nor can any split balance a stance in which one vertical force pulls, F_kz < 0). Sharing the
+//      couples by the body's own weight instead (the former rule) kept them on the feet without external
+//      loads, where it is the same split, but not under large one-sided loads; halving them (the rule
+//      before that) put the lightly loaded foot's centre of pressure off the foot in an asymmetric stance
+//      (756 N on one foot, 116 N on the other: 11 cm from its centre for 3 cm of whole-body offset).
+// Steps 1 and 2 are linear in (F, M_O) with coefficients set by the contact points alone, so the forces and
+// the torques at a fixed share stay in the static basis's family τ = H(M a + b) + c and the dynamic basis's
+// d terms (models/static_torque_basis.hpp, models/dynamic_torque_basis.hpp); the share s is the ratio of two
+// members of the same family (H·F_Rz over H·F_z), so a worker's torques are τ₀ + s·Δτ with τ₀ the torques at
+// s = 0 and Δτ = τ(s = 1) − τ₀, both bases. Moving both contact points fore and aft together does not change
+// any leg torque (the couples absorb it); only their lateral positions matter.
+// Limits: no friction cone; the feet are taken where the posture puts them, flat on a level floor or not;
+// whether a stance is in balance is a question for the caller (centre_of_pressure, each foot's size).
 #include <Eigen/Core>
+
+#include <optional>
 
 namespace ergopop::models {
 
@@ -49,19 +53,18 @@ struct GroundReaction {
 };
 
 // Splits the resultant (force_n, moment about the world origin moment_origin_nm) between the feet at the two
-// contact points (world), the couples shared s : 1 − s with s = right_share (step 3). The contact points
-// must be apart horizontally (|n| > 0); when they are not, the roll moment cannot be split and the vertical
-// force is halved (δ = 0).
+// contact points (world), the couples shared s : 1 − s with s = right_couple_share when given (the bases'
+// route, models/static_torque_basis.hpp: torques are linear in s), else the right foot's share of the
+// vertical force (step 3). The contact points must be apart horizontally (|n| > 0); when they are not, the
+// roll moment cannot be split and the vertical force is halved (δ = 0).
 GroundReaction split_ground_reaction(const Eigen::Vector3d& force_n, const Eigen::Vector3d& moment_origin_nm,
                                      const Eigen::Vector3d& right_contact_world_m,
-                                     const Eigen::Vector3d& left_contact_world_m, double right_share = 0.5);
+                                     const Eigen::Vector3d& left_contact_world_m,
+                                     std::optional<double> right_couple_share = std::nullopt);
 
-// The share s of the body's weight the right foot carries by the lever rule: the horizontal position of the
-// centre of mass `centre_of_mass_world_m` projected on the line from the left to the right contact point,
-// 0 at the left one, 1 at the right one, clamped to [0, 1]; 0.5 when the contact points are not apart.
-double body_weight_share_right(const Eigen::Vector3d& centre_of_mass_world_m,
-                               const Eigen::Vector3d& right_contact_world_m,
-                               const Eigen::Vector3d& left_contact_world_m);
+// Step 3's share of the couples: F_Rz / F_z, the right foot's share of the vertical force (not clamped: a
+// foot that pulls gives s outside [0, 1], a stance out of balance); 0.5 when F_z is 0.
+double vertical_share_right(double right_vertical_n, double total_vertical_n);
 
 // The centre of pressure of one foot on the horizontal plane through its contact point: the point where its
 // vertical force alone has the horizontal part of its couple, contact + ẑ × C / F_z (world, m). Not finite

@@ -29,7 +29,7 @@ InverseDynamicsWorkspace::InverseDynamicsWorkspace(const BodyModel& /*body: size
 const JointVector& inverse_dynamics(const BodyModel& body, const JointVector& q, const JointVector& qd,
                                     const JointVector& qdd, std::span<const ExternalWrench> loads,
                                     InverseDynamicsWorkspace& ws, const Eigen::Vector3d& gravity_world,
-                                    BodySupport support) {
+                                    BodySupport support, std::optional<double> right_couple_share) {
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   // Forward recursion (parents first, Table 1 order). Gravity enters as an upward acceleration of the
   // world frame, so every link's inertial force also carries its weight.
@@ -102,20 +102,10 @@ const JointVector& inverse_dynamics(const BodyModel& body, const JointVector& q,
   const auto contact_world = [&](int frame, const Eigen::Vector3d& local) -> Eigen::Vector3d {
     return ws.origin_world_[frame] + ws.rotation_world_[frame] * local;
   };
-  // The body's centre of mass (world), for the share of the couples (models/ground_reaction.hpp, step 3).
-  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
-  double mass_kg = 0.0;
-  for (int j = 0; j < kJointCount; ++j) {
-    const LinkInertia& link = body.link(j);
-    first_moment += link.mass_kg * ws.origin_world_[j] + ws.rotation_world_[j] * link.first_moment_kg_m;
-    mass_kg += link.mass_kg;
-  }
   const Eigen::Vector3d right_contact = contact_world(kRightFootFrame, right_centre);
   const Eigen::Vector3d left_contact = contact_world(kLeftFootFrame, left_centre);
-  const double right_share =
-      mass_kg > 0.0 ? body_weight_share_right(first_moment / mass_kg, right_contact, left_contact) : 0.5;
   ws.ground_reaction_ =
-      split_ground_reaction(root_force, root_moment, right_contact, left_contact, right_share);
+      split_ground_reaction(root_force, root_moment, right_contact, left_contact, right_couple_share);
   // Run back again with the ground reactions as loads on the feet: the root is left with nothing.
   ws.force_ = ws.link_force_;
   ws.moment_ = ws.link_moment_;

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
 #include <span>
 
 #include "models/body_model.hpp"
@@ -41,7 +42,8 @@ class InverseDynamicsWorkspace {
  private:
   friend const JointVector& inverse_dynamics(const BodyModel&, const JointVector&, const JointVector&,
                                              const JointVector&, std::span<const ExternalWrench>,
-                                             InverseDynamicsWorkspace&, const Eigen::Vector3d&, BodySupport);
+                                             InverseDynamicsWorkspace&, const Eigen::Vector3d&, BodySupport,
+                                             std::optional<double>);
   std::array<Eigen::Matrix3d, kJointCount> rotation_from_parent_;  // ^{a(j)}R_j
   std::array<Eigen::Matrix3d, kJointCount> rotation_world_;        // ^0R_j, for loads given in world axes
   std::array<Eigen::Vector3d, kJointCount> angular_velocity_;      // ω_j, frame j
@@ -60,10 +62,14 @@ class InverseDynamicsWorkspace {
 // (rad, MDH), rates q̇ (rad/s) and accelerations q̈ (rad/s²), with `loads` acting on the body. Returns a
 // reference into `ws`, valid until its next use. `gravity_world` defaults to kGravityWorld; pass zero to
 // study the inertial terms alone. `support` says what carries the body (models/body_support.hpp).
+// `right_couple_share` (standing only): the share of the ground's couples the right foot takes, fixed, as
+// the torque bases evaluate the two ends s = 0 and s = 1 (models/static_torque_basis.hpp); by default the
+// right foot's share of the vertical force (models/ground_reaction.hpp, step 3).
 const JointVector& inverse_dynamics(const BodyModel& body, const JointVector& q, const JointVector& qd,
                                     const JointVector& qdd, std::span<const ExternalWrench> loads,
                                     InverseDynamicsWorkspace& ws,
                                     const Eigen::Vector3d& gravity_world = kGravityWorld,
-                                    BodySupport support = BodySupport::pelvis);
+                                    BodySupport support = BodySupport::pelvis,
+                                    std::optional<double> right_couple_share = std::nullopt);
 
 }  // namespace ergopop::models

@@ -28,8 +28,8 @@ PhaseFatigueEvaluator::PhaseFatigueEvaluator(const Study& study, const PhaseTask
 double PhaseFatigueEvaluator::relative_load(std::size_t j, std::size_t step,
                                             const WorkerDraws& worker) const noexcept {
   const ReportedJoint& joint = model_->strengths().joints()[j];
-  const double torque_abs_nm = std::abs(torque_nm<1>(
-      model_->coefficients(j)[step], one_lane(body_factors(worker.stature_m, worker.mass_kg)), 0));
+  const double torque_abs_nm = std::abs(
+      step_torque_nm<1>(*model_, j, step, one_lane(body_factors(worker.stature_m, worker.mass_kg)), 0));
   if (const StepStrengthTable* table = model_->step_strength(j))
     return worker_step_strength(*table, joint, worker).relative_load(torque_abs_nm, step);
   const double strength_nm = worker_strength_nm(joint, worker);

@@ -55,6 +55,17 @@ template <std::size_t L>
          k[5] * body[5][l];
 }
 
+// Joint j's torque (N·m) of lane l at step s: τ₀ + s·Δτ standing (phase_task_model.hpp, CoupleShareTerms).
+template <std::size_t L>
+[[nodiscard]] inline double step_torque_nm(const PhaseTaskModel& model, std::size_t j, std::size_t s,
+                                           const LaneBodies<L>& body, std::size_t l) noexcept {
+  const double base = torque_nm<L>(model.coefficients(j)[s], body, l);
+  if (!model.shares_couples()) return base;
+  const CoupleShareTerms& share = model.couple_share()[s];
+  return base + torque_nm<L>(share.right, body, l) / torque_nm<L>(share.total, body, l) *
+                    torque_nm<L>(model.shift_coefficients(j)[s], body, l);
+}
+
 [[nodiscard]] inline LaneBodies<1> one_lane(const TorqueCoefficients& body) noexcept {
   return {{{body[0]}, {body[1]}, {body[2]}, {body[3]}, {body[4]}, {body[5]}}};
 }
@@ -148,12 +159,11 @@ void PhaseKernel<Law>::cycle_pass(std::size_t j, const LaneBodies<L>& body, cons
                                   std::span<std::uint64_t> capable_per_step) const noexcept {
   using detail::larger;
   const Law& law = laws_[j];
-  const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
   const std::vector<double>& dt = model_->step_duration_s();
   const std::vector<double>& start = model_->step_start_s();
   const std::size_t probe_count = probe_offset_s_.size();
   const auto load_of = [&](std::size_t s, std::size_t l) {
-    return strength.relative_load(l, std::abs(torque_nm<L>(k[s], body, l)), s);
+    return strength.relative_load(l, std::abs(step_torque_nm<L>(*model_, j, s, body, l)), s);
   };
   // x ≤ f·u − v, and the run's map (b0 + v)/u (v ≡ 0: kOffset false).
   const auto bound = [](double f, double u, double v) { return Law::kOffset ? f * u - v : f * u; };
@@ -254,7 +264,6 @@ double PhaseKernel<Law>::exhaustion_in_cycle(std::size_t j, const LaneBodies<1>&
                                              const Strength& strength, const Worker& worker, double c,
                                              double limit_s) const noexcept {
   const Law& law = laws_[j];
-  const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
   const std::vector<double>& dt = model_->step_duration_s();
   const std::vector<double>& start = model_->step_start_s();
   for (const CycleSegment& segment : model_->segments(j)) {
@@ -265,7 +274,7 @@ double PhaseKernel<Law>::exhaustion_in_cycle(std::size_t j, const LaneBodies<1>&
         c = law.rest(s, dt[s], step_s, c);
         continue;
       }
-      const double f = strength.relative_load(std::abs(torque_nm<1>(k[s], body, 0)), s);
+      const double f = strength.relative_load(std::abs(step_torque_nm<1>(*model_, j, s, body, 0)), s);
       const double within = law.exhaustion(s, dt[s], step_s, f, worker, c);
       if (std::isfinite(within)) return start[s] + within;
     }

@@ -29,6 +29,16 @@ double torque_of(const TorqueCoefficients& k, const TorqueCoefficients& body) {
   return tau;
 }
 
+// A step's share terms from the basis's static and inertial parts of H·F_Rz and H·F_z.
+CoupleShareTerms share_terms(const models::StaticForceTerms& right, const models::StaticForceTerms& total,
+                             const std::array<double, 3>& right_inertial,
+                             const std::array<double, 3>& total_inertial) {
+  const auto terms = [](const models::StaticForceTerms& f, const std::array<double, 3>& d) {
+    return TorqueCoefficients{f.per_m_kg, f.per_m, f.constant, d[0], d[1], d[2]};
+  };
+  return {terms(right, right_inertial), terms(total, total_inertial)};
+}
+
 }  // namespace
 
 PhaseTaskModel::PhaseTaskModel(const Study& study) {
@@ -62,6 +72,9 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
     return k;
   };
   coefficients_.resize(joints.size());
+  standing_ = study.task.support == models::BodySupport::standing;
+  const bool standing = standing_;
+  if (standing) shift_coefficients_.resize(joints.size());
   for (const TaskPhase& phase : study.task.phases) {
     if (phase.kind == TaskPhase::Kind::rest) {
       add_rest(phase.duration_s);
@@ -76,6 +89,15 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
       const models::JointVector c = models::anatomical_torque(basis.moment());
       const models::JointVector zero = models::JointVector::Zero();
       add_step(phase.duration_s);
+      if (standing) {
+        const models::JointVector da = models::anatomical_torque(basis.shift_gravity_per_m_kg());
+        const models::JointVector db = models::anatomical_torque(basis.shift_force_per_m());
+        const models::JointVector dc = models::anatomical_torque(basis.shift_moment());
+        for (std::size_t j = 0; j < joints.size(); ++j)
+          shift_coefficients_[j].push_back(scaled(coefficients_of(da, db, dc, zero, zero, zero, joints[j]),
+                                                  strength_scale(j, phase.state.angle_rad)));
+        couple_share_.push_back(share_terms(basis.right_vertical(), basis.total_vertical(), {}, {}));
+      }
       for (std::size_t j = 0; j < joints.size(); ++j) {
         coefficients_[j].push_back(scaled(coefficients_of(a, b, c, zero, zero, zero, joints[j]),
                                           strength_scale(j, phase.state.angle_rad)));
@@ -95,6 +117,21 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
         const models::JointVector d2 = models::anatomical_torque(frame.inertial_m2_per_h());
         const models::JointVector d3 = models::anatomical_torque(frame.inertial_m3_per_h4());
         add_step(motion.clip.time_s[i + 1] - motion.clip.time_s[i]);
+        if (standing) {
+          const models::StaticTorqueBasis& held = frame.held();
+          const models::JointVector da = models::anatomical_torque(held.shift_gravity_per_m_kg());
+          const models::JointVector db = models::anatomical_torque(held.shift_force_per_m());
+          const models::JointVector dc = models::anatomical_torque(held.shift_moment());
+          const models::JointVector dd1 = models::anatomical_torque(frame.shift_inertial()[0]);
+          const models::JointVector dd2 = models::anatomical_torque(frame.shift_inertial()[1]);
+          const models::JointVector dd3 = models::anatomical_torque(frame.shift_inertial()[2]);
+          for (std::size_t j = 0; j < joints.size(); ++j)
+            shift_coefficients_[j].push_back(scaled(coefficients_of(da, db, dc, dd1, dd2, dd3, joints[j]),
+                                                    strength_scale(j, motion.clip.angle_rad[i])));
+          couple_share_.push_back(share_terms(held.right_vertical(), held.total_vertical(),
+                                              frame.right_vertical_inertial(),
+                                              frame.total_vertical_inertial()));
+        }
         for (std::size_t j = 0; j < joints.size(); ++j) {
           coefficients_[j].push_back(scaled(coefficients_of(a, b, c, d1, d2, d3, joints[j]),
                                             strength_scale(j, motion.clip.angle_rad[i])));
@@ -114,8 +151,8 @@ PhaseTaskModel::PhaseTaskModel(const Study& study) {
       body_factors(study.population.reference_stature_m, study.population.reference_mass_kg);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     double peak = 0.0;
-    for (const TorqueCoefficients& k : coefficients_[j])
-      peak = std::max(peak, std::abs(torque_of(k, reference)));
+    for (std::size_t s = 0; s < step_count(); ++s)
+      peak = std::max(peak, std::abs(torque_nm(j, s, reference)));
     reference_peak_nm_.push_back(peak);
   }
   strengths_ = std::make_unique<StaticTaskModel>(study, reference_peak_nm_);
@@ -126,6 +163,9 @@ PhaseTaskModel::PhaseTaskModel(const PhaseTaskModel& prepared, const Study& rest
       start_s_(prepared.start_s_),
       segments_(prepared.segments_),
       coefficients_(prepared.coefficients_),
+      shift_coefficients_(prepared.shift_coefficients_),
+      couple_share_(prepared.couple_share_),
+      standing_(prepared.standing_),
       step_strength_(prepared.step_strength_),
       recovers_(prepared.recovers_),
       recovery_rate_per_min_(prepared.recovery_rate_per_min_),
@@ -140,6 +180,14 @@ PhaseTaskModel::PhaseTaskModel(const PhaseTaskModel& prepared, const Study& rest
   strengths_ = std::make_unique<StaticTaskModel>(rested, reference_peak_nm_);
 }
 
+double PhaseTaskModel::torque_nm(std::size_t j, std::size_t s, const TorqueCoefficients& body) const {
+  const double base = torque_of(coefficients_[j][s], body);
+  if (!shares_couples()) return base;
+  const CoupleShareTerms& share = couple_share_[s];
+  return base + torque_of(share.right, body) / torque_of(share.total, body) *
+                    torque_of(shift_coefficients_[j][s], body);
+}
+
 void PhaseTaskModel::add_step(double duration_s) {
   start_s_.push_back(cycle_s_);
   duration_s_.push_back(duration_s);
@@ -151,6 +199,9 @@ void PhaseTaskModel::add_rest(double duration_s) {
   const std::size_t step = duration_s_.size();
   add_step(duration_s);
   for (auto& per_joint : coefficients_) per_joint.push_back({});
+  for (auto& per_joint : shift_coefficients_) per_joint.push_back({});
+  // Nothing to share in a rest: s = 0/1.
+  if (standing_) couple_share_.push_back({{}, {0.0, 0.0, 1.0, 0.0, 0.0, 0.0}});
   for (auto& table : step_strength_)
     if (table) table->add_rest();
   segments_.push_back({true, step, step + 1});
@@ -167,6 +218,9 @@ std::vector<CycleSegment> PhaseTaskModel::split_unloaded_steps(std::size_t j) co
   const auto unloaded = [this, j](std::size_t s) {
     for (double k : coefficients_[j][s])
       if (k != 0.0) return false;
+    if (shares_couples())
+      for (double k : shift_coefficients_[j][s])
+        if (k != 0.0) return false;
     return true;
   };
   std::vector<CycleSegment> split;

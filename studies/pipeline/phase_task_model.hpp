@@ -39,6 +39,14 @@ using TorqueCoefficients = std::array<double, 6>;
           mass_kg * mass_kg * mass_kg / (h2 * h2)};
 }
 
+// Standing (models/ground_reaction.hpp): a step's H·F_Rz and H·F_z in the six factors; the right foot takes
+// the share s = (right·factors) / (total·factors) of the ground's couples, and a joint's torque is
+// τ₀ + s·Δτ (coefficients and shift_coefficients below).
+struct CoupleShareTerms {
+  TorqueCoefficients right{};
+  TorqueCoefficients total{};
+};
+
 // A run of consecutive steps of one kind: a work segment (a hold, or a motion's frames) or one rest.
 struct CycleSegment {
   bool rest = false;
@@ -69,6 +77,14 @@ class PhaseTaskModel {
   [[nodiscard]] const std::vector<TorqueCoefficients>& coefficients(std::size_t j) const {
     return coefficients_[j];
   }
+  // Standing: joint j's Δτ per step (zero in rest steps) and each step's share terms; empty otherwise.
+  [[nodiscard]] bool shares_couples() const { return standing_; }
+  [[nodiscard]] const std::vector<TorqueCoefficients>& shift_coefficients(std::size_t j) const {
+    return shift_coefficients_[j];
+  }
+  [[nodiscard]] const std::vector<CoupleShareTerms>& couple_share() const { return couple_share_; }
+  // Joint j's torque at step s for a worker of body factors `body` (N·m, anatomical sense).
+  [[nodiscard]] double torque_nm(std::size_t j, std::size_t s, const TorqueCoefficients& body) const;
   // Joint j's anderson_2007 strength factors per step (phase_step_strength.hpp), or nullptr when joint j's
   // strength does not change with the step (calibrated, harbo_2012; harbo_2012_angle is folded into the
   // terms).
@@ -90,6 +106,9 @@ class PhaseTaskModel {
   std::vector<double> start_s_;
   std::vector<CycleSegment> segments_;
   std::vector<std::vector<TorqueCoefficients>> coefficients_;
+  std::vector<std::vector<TorqueCoefficients>> shift_coefficients_;
+  std::vector<CoupleShareTerms> couple_share_;
+  bool standing_ = false;
   std::vector<std::optional<StepStrengthTable>> step_strength_;
   std::vector<bool> recovers_;
   std::vector<double> recovery_rate_per_min_;

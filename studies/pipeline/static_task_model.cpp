@@ -119,6 +119,9 @@ StaticTaskModel::StaticTaskModel(const Study& study, std::span<const double> cal
   const models::JointVector a = models::anatomical_torque(basis.gravity_per_m_kg());
   const models::JointVector b = models::anatomical_torque(basis.force_per_m());
   const models::JointVector c = models::anatomical_torque(basis.moment());
+  const models::JointVector shift_a = models::anatomical_torque(basis.shift_gravity_per_m_kg());
+  const models::JointVector shift_b = models::anatomical_torque(basis.shift_force_per_m());
+  const models::JointVector shift_c = models::anatomical_torque(basis.shift_moment());
   const PopulationSpec& population = study.population;
 
   for (const OutcomeJointSpec& spec : study.joints) {
@@ -140,6 +143,12 @@ StaticTaskModel::StaticTaskModel(const Study& study, std::span<const double> cal
     joint.torque_per_m_kg = a(joint.joint);
     joint.torque_per_m = b(joint.joint);
     joint.torque_constant_nm = c(joint.joint);
+    joint.shares_couples = basis.standing();
+    joint.shift_per_m_kg = shift_a(joint.joint);
+    joint.shift_per_m = shift_b(joint.joint);
+    joint.shift_constant_nm = shift_c(joint.joint);
+    joint.right_vertical = basis.right_vertical();
+    joint.total_vertical = basis.total_vertical();
     joint.reference_torque_nm =
         calibration_torque_nm.empty()
             ? joint.torque_nm(population.reference_stature_m, population.reference_mass_kg)

@@ -29,10 +29,18 @@ struct ReportedJoint {
   int joint = 0;                // index in the paper's Table 1
   std::size_t action_slot = 0;  // which of the study's distinct strength actions (shared z-score)
   std::size_t group_slot = 0;   // which of the study's distinct muscle groups (shared m)
-  // τ(H, M) = H·(M·a + b) + c for this joint, N·m, anatomical sense.
+  // τ(H, M) = H·(M·a + b) + c for this joint, N·m, anatomical sense; standing, the torque τ₀ at s = 0 of
+  // τ₀ + s·Δτ (models/static_torque_basis.hpp).
   double torque_per_m_kg = 0.0;
   double torque_per_m = 0.0;
   double torque_constant_nm = 0.0;
+  // Standing: Δτ's three terms and the share s = H·F_Rz / H·F_z of the ground's couples the right foot takes.
+  bool shares_couples = false;
+  double shift_per_m_kg = 0.0;
+  double shift_per_m = 0.0;
+  double shift_constant_nm = 0.0;
+  models::StaticForceTerms right_vertical;
+  models::StaticForceTerms total_vertical;
   double reference_torque_nm = 0.0;  // at the study's reference body
   // The population strength by sex; for a published model, that of the study's reference body at the
   // middle of its sex's age range (the percentile grid's reference worker).
@@ -47,7 +55,11 @@ struct ReportedJoint {
     return published ? published_law[s].at(age_years, stature_m, mass_kg) : strength[s];
   }
   [[nodiscard]] double torque_nm(double stature_m, double mass_kg) const {
-    return stature_m * (mass_kg * torque_per_m_kg + torque_per_m) + torque_constant_nm;
+    const double base = stature_m * (mass_kg * torque_per_m_kg + torque_per_m) + torque_constant_nm;
+    if (!shares_couples) return base;
+    const double share =
+        right_vertical.times_stature(stature_m, mass_kg) / total_vertical.times_stature(stature_m, mass_kg);
+    return base + share * (stature_m * (mass_kg * shift_per_m_kg + shift_per_m) + shift_constant_nm);
   }
 };
 

@@ -106,11 +106,8 @@ std::vector<CapableJoint> percent_capable_over_cycle(const Study& study, const P
       for (std::size_t step = segment.first_step; step < segment.end_step; ++step) {
         const double f = phases.relative_load(j, step, w);
         if (f <= worst_f) continue;  // a loaded step of joint j has f > 0 (PhaseTaskModel::segments(j))
-        const TorqueCoefficients& c = model.coefficients(j)[step];
-        double torque_nm = 0.0;
-        for (std::size_t term = 0; term < c.size(); ++term) torque_nm += c[term] * body[term];
         worst_f = f;
-        t = std::abs(torque_nm);
+        t = std::abs(model.torque_nm(j, step, body));
         s = std::isinf(f) ? 0.0 : t / f;
       }
     }

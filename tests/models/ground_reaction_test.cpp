@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "models/inverse_dynamics.hpp"
@@ -28,12 +29,15 @@ TEST(GroundReaction, SplitCarriesTheResultantAndRollMomentGoesToTheForces) {
   const Vector3d total_moment =
       right.cross(r.right.force_n) + r.right.couple_nm + left.cross(r.left.force_n) + r.left.couple_nm;
   EXPECT_NEAR((total_moment - moment).norm(), 0.0, 1e-11);
-  // Horizontal force halved; couples equal and without a component across the line of the feet.
+  // Horizontal force halved; couples in proportion to the vertical forces and without a component across
+  // the line of the feet.
   EXPECT_NEAR(r.right.force_n.x(), 6.0, 1e-12);
   EXPECT_NEAR(r.left.force_n.y(), -1.5, 1e-12);
   const Vector3d n = (right - left).cross(Vector3d::UnitZ());
   EXPECT_NEAR(r.right.couple_nm.dot(n), 0.0, 1e-12);
-  EXPECT_NEAR((r.right.couple_nm - r.left.couple_nm).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((r.right.couple_nm * r.left.force_n.z() - r.left.couple_nm * r.right.force_n.z()).norm(), 0.0,
+              1e-9);
+  EXPECT_GT(std::abs(r.right.force_n.z() - r.left.force_n.z()), 100.0);
 }
 
 TEST(GroundReaction, VerticalLoadIsSplitByTheLeverRule) {
@@ -47,39 +51,150 @@ TEST(GroundReaction, VerticalLoadIsSplitByTheLeverRule) {
   EXPECT_NEAR(r.left.force_n.z(), 390.0, 1e-9);
 }
 
-// The issue's asymmetric stance worked by hand: 872 N of body weight at x̄ = 3 cm ahead of the feet's line and
+// An asymmetric stance worked by hand: 872 N of body weight at x̄ = 3 cm ahead of the feet's line and
 // y = −0.07339 m between feet centred at y = −0.1 (right) and +0.1 (left). Lever rule: the right foot carries
 // 872·(0.1 + 0.07339)/0.2 = 755.9804 N, the left 116.0196 N; the pitch moment about the feet's line is
-// 872·0.03 = 26.16 N·m. Shared as the weight (s = 756/872), the right foot's couple is 22.68 N·m and the
-// left's 3.48 N·m: both centres of pressure 3 cm ahead of their foot's centre, under the centre of mass.
-// Halving it put the left one 13.08/116 = 11.28 cm ahead of its centre (the right one 1.7 cm): not under the
-// body, and 2 cm from the toe of a foot 0.152·1.75 = 26.6 cm long; with 5 cm of whole-body offset, 18.8 cm,
-// off the foot.
-TEST(GroundReaction, CouplesAreSharedAsTheBodyWeightIs) {
+// 872·0.03 = 26.16 N·m. Shared as the vertical force (s = 755.9804/872), the right foot's couple is 22.68 N·m
+// and the left's 3.48 N·m: both centres of pressure 3 cm ahead of their foot's centre, under the centre of
+// mass. Halving it put the left one 13.08/116 = 11.28 cm ahead of its centre (the right one 1.7 cm).
+TEST(GroundReaction, CouplesAreSharedAsTheVerticalForceIs) {
   const Vector3d com{0.03, -0.07339, 0.0};
   const Vector3d right{0.0, -0.1, -0.9};
   const Vector3d left{0.0, 0.1, -0.9};
   const Vector3d force{0.0, 0.0, 872.0};
   const Vector3d moment = com.cross(force);
-  const double share = body_weight_share_right(com, right, left);
-  EXPECT_NEAR(share, 0.86695, 1e-12);  // (−0.07339 − 0.1)/(−0.2)
-  const GroundReaction r = split_ground_reaction(force, moment, right, left, share);
+  const GroundReaction r = split_ground_reaction(force, moment, right, left);
   EXPECT_NEAR(r.right.force_n.z(), 755.9804, 1e-9);
   EXPECT_NEAR(r.left.force_n.z(), 116.0196, 1e-9);
-  EXPECT_NEAR(std::abs(r.right.couple_nm.y()), 0.86695 * 26.16, 1e-9);
+  EXPECT_NEAR(std::abs(r.right.couple_nm.y()), 0.86695 * 26.16, 1e-9);  // s = (−0.07339 − 0.1)/(−0.2)
   EXPECT_NEAR(std::abs(r.left.couple_nm.y()), 0.13305 * 26.16, 1e-9);
   for (const FootReaction* foot : {&r.right, &r.left}) {
     const Vector3d cop = centre_of_pressure(*foot);
     EXPECT_NEAR(cop.x(), 0.03, 1e-12);
     EXPECT_NEAR(cop.y(), foot->contact_world_m.y(), 1e-12);
   }
-  // The former rule, halves: the left centre of pressure 11.28 cm ahead of its centre.
+  // A fixed share (the bases' route): halves put the left centre of pressure 11.28 cm ahead of its centre.
   const GroundReaction halves = split_ground_reaction(force, moment, right, left, 0.5);
   EXPECT_NEAR(centre_of_pressure(halves.left).x(), 13.08 / 116.0196, 1e-9);
-  // Weight share: clamped to the feet, half when they are not apart.
-  EXPECT_EQ(body_weight_share_right({0.0, -0.5, 0.0}, right, left), 1.0);
-  EXPECT_EQ(body_weight_share_right({0.0, 0.5, 0.0}, right, left), 0.0);
-  EXPECT_EQ(body_weight_share_right(com, right, right), 0.5);
+  // The share itself: F_Rz / F_z, not clamped; half when there is no vertical force.
+  EXPECT_NEAR(vertical_share_right(755.9804, 872.0), 0.86695, 1e-12);
+  EXPECT_EQ(vertical_share_right(-10.0, 100.0), -0.1);
+  EXPECT_EQ(vertical_share_right(3.0, 0.0), 0.5);
+}
+
+// The issue's stance: 872 N (H = 1.75 m, M = 872/9.81 kg), 756 N on the right foot and 116 N on the left,
+// the whole body's centre of pressure 6.4 cm ahead of the ankles. It is realised here as the upright body
+// (every anatomical angle 0: ankles at x = 0, y = ±0.0875 m; each foot's contact point, its centre, 0.076 H =
+// 13.3 cm ahead of its ankle) with a pure moment on the neck standing for the lean: (56, 52.19, 0) N·m,
+// chosen to give those forces. The left foot alone below its ankle is in balance, so its ankle's torque
+// (anatomical, dorsiflexion positive) is, by hand,
+//   τ = −F_Lz·(x_CoP − x_ankle) + m_foot·g·0.076 H,   m_foot = 0.157·0.089·M (segment table).
+// The former rule of halving the couples put the left centre of pressure 12.8 cm behind its ankle (off the
+// foot, behind the heel) and that ankle's torque at +16.5 N·m (the issue: +16.2); sharing them as the
+// vertical force keeps it 6.4 cm ahead of the ankle and gives −5.75 N·m (the issue: about −6.0; the issue's
+// body is not this one to the millimetre). The left knee and hip move by the same amount (the issue: 22 N·m).
+TEST(StandingSupport, TheIssuesStanceKeepsTheLightFootsCentreOfPressureOnIt) {
+  const double h = 1.75;
+  const double m = 872.0 / 9.81;
+  const BodyModel body = BodyModel::build({h, m});
+  const std::vector<LoadSpec> specs{{"neck", Vector3d::Zero(), {56.0, 52.19, 0.0}}};
+  const std::vector<ExternalWrench> loads = resolve_loads(body, specs);
+  const JointVector zero = JointVector::Zero();
+  const JointVector q = q_from_anatomical(zero);
+  const int ankle = joint_index("left_ankle_dorsiflexion");
+  const double foot_moment_nm = 0.157 * 0.089 * m * 9.81 * 0.076 * h;
+  struct Result {
+    double cop_from_ankle_m, ankle_nm, knee_nm, hip_nm;
+  };
+  const auto stance = [&](std::optional<double> share) {
+    InverseDynamicsWorkspace ws(body);
+    const JointVector tau = anatomical_torque(
+        inverse_dynamics(body, q, zero, zero, loads, ws, kGravityWorld, BodySupport::standing, share));
+    const FootReaction& foot = ws.ground_reaction().left;
+    EXPECT_NEAR(ws.ground_reaction().right.force_n.z(), 756.0, 1e-9);
+    EXPECT_NEAR(foot.force_n.z(), 116.0, 1e-9);
+    const double cop_from_ankle = centre_of_pressure(foot).x() - ws.origin_world(ankle).x();
+    EXPECT_NEAR(tau(ankle), -foot.force_n.z() * cop_from_ankle + foot_moment_nm,
+                1e-9);  // the hand calculation
+    return Result{cop_from_ankle, tau(ankle), tau(joint_index("left_knee_flexion")),
+                  tau(joint_index("left_hip_flexion"))};
+  };
+  const Result shared = stance(std::nullopt);
+  const Result halves = stance(0.5);
+  EXPECT_NEAR(halves.cop_from_ankle_m, -0.128, 5e-4);
+  EXPECT_NEAR(halves.ankle_nm, 16.2, 0.4);
+  EXPECT_NEAR(shared.ankle_nm, -6.0, 0.4);
+  EXPECT_GE(shared.cop_from_ankle_m, 0.0);        // on the foot: between the heel (the ankle) ...
+  EXPECT_LE(shared.cop_from_ankle_m, 0.152 * h);  // ... and the toe
+  EXPECT_NEAR(shared.knee_nm - halves.knee_nm, -(shared.ankle_nm - halves.ankle_nm), 1e-9);
+  EXPECT_NEAR(shared.hip_nm - halves.hip_nm, shared.ankle_nm - halves.ankle_nm, 1e-9);
+}
+
+// Large one-sided external loads (up to 300 N in the right hand, with the body leaning and the trunk flexed):
+// each foot's centre of pressure stays on its foot and both lie the same distance ahead of their contact
+// point, where sharing the couples by the body's own weight (the former rule: the share of the unloaded
+// stance) put the lightly loaded foot's off its toe; the body balances to 1e-10 of its weight.
+TEST(StandingSupport, LargeOneSidedLoadsKeepEveryCentreOfPressureOnItsFoot) {
+  const double h = 1.75;
+  const BodyModel body = BodyModel::build({h, 70.0});
+  const JointVector zero = JointVector::Zero();
+  struct Stance {
+    double lean_deg, trunk_deg, shoulder_deg;
+    Vector3d hand_force_n;
+    bool former_rule_off_the_foot;
+  };
+  for (const Stance& c : {Stance{0.0, 20.0, 60.0, {0.0, 0.0, -250.0}, false},
+                          Stance{10.0, 10.0, 90.0, {0.0, 0.0, -300.0}, true},
+                          Stance{-8.0, 25.0, 45.0, {40.0, 0.0, -200.0}, false}}) {
+    JointVector angle = JointVector::Zero();
+    angle(joint_index("lumbar_lateral_bending")) = c.lean_deg * testing::kRadPerDeg;
+    angle(joint_index("thoracic_flexion")) = c.trunk_deg * testing::kRadPerDeg;
+    angle(joint_index("right_shoulder_flexion")) = c.shoulder_deg * testing::kRadPerDeg;
+    const JointVector q = q_from_anatomical(angle);
+    const std::vector<LoadSpec> specs{{"right_hand", c.hand_force_n, Vector3d::Zero()}};
+    const std::vector<ExternalWrench> loads = resolve_loads(body, specs);
+    InverseDynamicsWorkspace unloaded(body);
+    inverse_dynamics(body, q, zero, zero, {}, unloaded, kGravityWorld, BodySupport::standing);
+    const double weight_share = vertical_share_right(
+        unloaded.ground_reaction().right.force_n.z(),
+        unloaded.ground_reaction().right.force_n.z() + unloaded.ground_reaction().left.force_n.z());
+    InverseDynamicsWorkspace ws(body);
+    inverse_dynamics(body, q, zero, zero, loads, ws, kGravityWorld, BodySupport::standing);
+    const GroundReaction& r = ws.ground_reaction();
+    const double half_length = 0.5 * 0.152 * h;
+    const Vector3d right_offset = centre_of_pressure(r.right) - r.right.contact_world_m;
+    const Vector3d left_offset = centre_of_pressure(r.left) - r.left.contact_world_m;
+    EXPECT_GT(r.left.force_n.z(), 0.0);
+    EXPECT_LE(std::abs(right_offset.x()), half_length) << c.lean_deg;
+    EXPECT_LE(std::abs(left_offset.x()), half_length) << c.lean_deg;
+    EXPECT_NEAR((right_offset - left_offset).norm(), 0.0, 1e-12);
+    InverseDynamicsWorkspace former(body);
+    inverse_dynamics(body, q, zero, zero, loads, former, kGravityWorld, BodySupport::standing, weight_share);
+    const double former_left =
+        (centre_of_pressure(former.ground_reaction().left) - former.ground_reaction().left.contact_world_m)
+            .x();
+    EXPECT_EQ(std::abs(former_left) > half_length, c.former_rule_off_the_foot) << c.lean_deg;
+    // Whole body: weights, the load and the ground reactions balance about the origin.
+    const FramePoses poses = forward_kinematics(body, q);
+    Vector3d force = Vector3d::Zero();
+    Vector3d moment = Vector3d::Zero();
+    for (const Segment& s : body.segments()) {
+      const Vector3d at = world_position(poses, testing::segment_com(body, s));
+      force += s.mass_kg * kGravityWorld;
+      moment += at.cross(s.mass_kg * kGravityWorld);
+    }
+    for (const ExternalWrench& load : loads) {
+      force += load.force_world_n;
+      moment += world_position(poses, load.point).cross(load.force_world_n);
+    }
+    for (const FootReaction* foot : {&r.right, &r.left}) {
+      force += foot->force_n;
+      moment += foot->contact_world_m.cross(foot->force_n) + foot->couple_nm;
+    }
+    const double weight = body.total_mass_kg() * kGravity_m_s2;
+    EXPECT_NEAR(force.norm(), 0.0, 1e-10 * weight);
+    EXPECT_NEAR(moment.norm(), 0.0, 1e-10 * weight);
+  }
 }
 
 // Asymmetric stances of the whole body (leaning over the right leg, trunk flexed forward, an arm out), no

@@ -39,8 +39,9 @@ TEST(StaticTorqueBasis, EqualsFullNewtonEulerForSeveralBodies) {
   }
 }
 
-// Standing on the feet (models/ground_reaction.hpp): the ground reaction is linear in the loads with
-// coefficients fixed by the contact points, so the basis stays exact.
+// Standing on the feet (models/ground_reaction.hpp): at a fixed share of the couples the ground reaction is
+// linear in the loads with coefficients fixed by the contact points, and the share F_Rz / F_z is a ratio of
+// two members of the basis's family, so τ₀ + s·Δτ stays exact although s differs from worker to worker.
 TEST(StaticTorqueBasis, StandingEqualsFullNewtonEulerWithGroundReaction) {
   std::mt19937 rng(29);
   const std::vector<LoadSpec> loads{{"right_hand", {-24.5, 3.0, -24.525}, Eigen::Vector3d::Zero()},
@@ -49,6 +50,7 @@ TEST(StaticTorqueBasis, StandingEqualsFullNewtonEulerWithGroundReaction) {
   for (int trial = 0; trial < 3; ++trial) {
     const JointVector q = q_from_anatomical(testing::random_anatomical(rng));
     const StaticTorqueBasis basis(q, loads, BodySupport::standing);
+    EXPECT_GT(std::abs(basis.couple_share(1.50, 45.0) - basis.couple_share(1.90, 120.0)), 1e-3);
     for (const auto& [h, m] : {std::pair{1.50, 45.0}, {1.755, 78.0}, {1.90, 120.0}, {2.05, 62.0}}) {
       const JointVector expected = full_newton_euler(h, m, q, loads, BodySupport::standing);
       const JointVector fast = basis.torques(h, m);

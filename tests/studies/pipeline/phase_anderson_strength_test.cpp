@@ -86,11 +86,8 @@ WorkerDraws worker_of(models::Sex sex, double age_years, double stature_m, doubl
 
 // |τ| of the worker at joint 0 in step s, from the model's torque terms.
 double torque_abs_nm(const PhaseTaskModel& model, std::size_t s, const WorkerDraws& w) {
-  const TorqueCoefficients& k = model.coefficients(0)[s];
-  const TorqueCoefficients body = body_factors(w.stature_m, w.mass_kg);
-  double tau = 0.0;
-  for (std::size_t i = 0; i < k.size(); ++i) tau += k[i] * body[i];
-  return std::abs(tau);
+  // Standing: τ₀ + s·Δτ (tests/models/*_torque_basis_test.cpp hold it to Newton–Euler).
+  return std::abs(model.torque_nm(0, s, body_factors(w.stature_m, w.mass_kg)));
 }
 
 // The model's own function at a frame: knee extension shortens when the knee's anatomical rate is negative

@@ -113,13 +113,10 @@ WorkerDraws worker_of(models::Sex sex, double age_years, double stature_m, doubl
   return w;
 }
 
-// |τ| of the worker at joint j in step s, from the model's torque terms.
+// |τ| of the worker at joint j in step s, from the model's torque terms (standing: τ₀ + s·Δτ, which
+// tests/models/*_torque_basis_test.cpp hold to Newton–Euler).
 double torque_abs_nm(const PhaseTaskModel& model, std::size_t j, std::size_t s, const WorkerDraws& w) {
-  const TorqueCoefficients& k = model.coefficients(j)[s];
-  const TorqueCoefficients body = body_factors(w.stature_m, w.mass_kg);
-  double tau = 0.0;
-  for (std::size_t i = 0; i < k.size(); ++i) tau += k[i] * body[i];
-  return std::abs(tau);
+  return std::abs(model.torque_nm(j, s, body_factors(w.stature_m, w.mass_kg)));
 }
 
 // The model's own function: the action shortens when the anatomical rate is in its direction

@@ -88,9 +88,7 @@ inline std::vector<models::LoadSegment> expanded_history(const Study& study, con
   const double end = study.task.duration_s;
   while (elapsed < end - 1e-12) {
     for (std::size_t s = 0; s < model.step_count() && elapsed < end - 1e-12; ++s) {
-      const TorqueCoefficients& k = model.coefficients(0)[s];
-      double tau = 0.0;
-      for (std::size_t i = 0; i < 6; ++i) tau += k[i] * body[i];
+      const double tau = model.torque_nm(0, s, body);
       const double duration = std::min(model.step_duration_s()[s], end - elapsed);
       history.push_back({duration, std::abs(tau) / strength_nm});
       elapsed += duration;

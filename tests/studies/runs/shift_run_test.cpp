@@ -237,8 +237,7 @@ seed: 3
         joint.worker_strength(w.sex, w.age_years, w.stature_m, w.mass_kg), w.strength_z[joint.action_slot]);
     const TorqueCoefficients body = body_factors(w.stature_m, w.mass_kg);
     for (std::size_t k = 0; k < model.step_count(); ++k) {
-      double tau = 0.0;
-      for (std::size_t c = 0; c < 6; ++c) tau += model.coefficients(0)[k][c] * body[c];
+      const double tau = model.torque_nm(0, k, body);
       capable[k] += strength > 0.0 && std::abs(tau) / strength < 1.0 ? 1U : 0U;
     }
   }
