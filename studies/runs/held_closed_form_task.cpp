@@ -21,8 +21,8 @@ namespace {
 
 constexpr std::size_t kMetColumn = 0;
 constexpr std::size_t kSignedRateColumn = 1;     // exact
-constexpr std::size_t kRateColumn = 1;           // streamed
-constexpr std::size_t kSustainedRateColumn = 2;  // streamed
+constexpr std::size_t kSustainedRateColumn = 1;  // streamed
+constexpr std::size_t kFirstCapacityColumn = 2;  // streamed, one per reporting time
 
 // Selections per joint: MET, sustained rate (HS(t) is held_capacity_percentiles').
 constexpr std::size_t kSelectionsPerJoint = 2;
@@ -68,8 +68,10 @@ void add_histograms(const PopulationRunContext& run, std::size_t j, JointPopulat
 
 }  // namespace
 
-std::vector<ColumnSketch> HeldClosedFormTask::columns(bool exact) {
-  return std::vector<ColumnSketch>(exact ? 2 : 3, ColumnSketch::quantiles);
+std::vector<ColumnSketch> HeldClosedFormTask::columns(bool exact, std::size_t reporting_times) {
+  std::vector<ColumnSketch> columns(2, ColumnSketch::quantiles);
+  if (!exact) columns.insert(columns.end(), reporting_times, ColumnSketch::capacity);
+  return columns;
 }
 
 void HeldClosedFormTask::accumulate(PopulationRunContext& run, std::uint64_t first, std::uint64_t end,
@@ -104,8 +106,12 @@ void HeldClosedFormTask::accumulate(PopulationRunContext& run, std::uint64_t fir
         } else {
           StreamedColumns& s = *tally.streamed;
           s.add(j, kMetColumn, met_s);
-          s.add(j, kRateColumn, rate);
           if (sustains) s.add(j, kSustainedRateColumn, rate);
+          // A worker who cannot hold the load at all (MET 0, an infinite rate) is below every capacity from
+          // 0 s, where exp(−rate·t) would not be a number.
+          for (std::size_t c = 0; c < times.size(); ++c)
+            s.add(j, kFirstCapacityColumn + c,
+                  met_s < times[c] || std::isinf(rate) ? kExhaustedCapacity : std::exp(-rate * times[c]));
         }
       }
     }
@@ -128,7 +134,6 @@ PopulationSummary HeldClosedFormTask::assemble(const PopulationRunContext& run, 
   PopulationSummary summary = run.population_header();
   if (run.workers == 0) return summary;
   const auto reduction = [&run](double rate) { return -std::expm1(-rate * run.duration_s); };
-  const auto hs_at = [](double t) { return [t](double rate) { return std::exp(-rate * t); }; };
   // The HS(t) percentiles, one joint per task (each a pass per reporting time).
   std::vector<std::vector<engine::ReportQuantiles>> held_capacities(joint_count);
   if (run.exact)
@@ -155,9 +160,10 @@ PopulationSummary HeldClosedFormTask::assemble(const PopulationRunContext& run, 
     const engine::QuantileSketch& sustained_rate = s.quantiles(j, kSustainedRateColumn);
     if (sustained_rate.count() > 0)
       out.reduction_at_end.percentiles = sketch_percentiles(sustained_rate, false, reduction);
-    for (double t : run.times)
-      out.normalized_strength.push_back(sketch_percentiles(s.quantiles(j, kRateColumn), true, hs_at(t)));
-    run.apply_exhausted_rule(total.joints[j], out);
+    // The capacity sketch applies the exhausted rule itself (studies/runs/capacity_sketch.hpp).
+    for (std::size_t t = 0; t < run.times.size(); ++t)
+      out.normalized_strength.push_back(
+          s.capacity(j, kFirstCapacityColumn + t).percentiles(run.workers, total.joints[j].exhausted[t]));
   }
   if (total.streamed) summary.quantile_rank_error_bound = total.streamed->rank_error_bound();
   return summary;

@@ -8,10 +8,13 @@
 //             −rate otherwise; a non-sustaining rate is > 0, so the sign is never lost): the HS(t)
 //             percentiles order the magnitudes (every worker), the reduction percentiles the non-negative
 //             values, which sort after the non-sustaining workers' negative ones.
-//   streamed  met_s, the decay rate of every worker (HS(t) is a decreasing function of it) and of the
-//             sustaining workers (reduction at T is an increasing one).
+//   streamed  met_s, the decay rate of the sustaining workers (reduction at T is an increasing function of
+//             it), and per reporting time t a CapacitySketch of HS(t) = exp(−rate·t), kExhaustedCapacity
+//             for a worker exhausted by t (MET < t): the same exhausted rule as the exact route, the
+//             exhausted below every capacity (studies/runs/capacity_sketch.hpp).
 // The driver calls it through the three static functions below, once per run or per block of workers (no
 // call per worker): its per-worker loop is inlined in accumulate.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -23,7 +26,7 @@
 namespace ergopop::studies {
 
 struct HeldClosedFormTask {
-  [[nodiscard]] static std::vector<ColumnSketch> columns(bool exact);
+  [[nodiscard]] static std::vector<ColumnSketch> columns(bool exact, std::size_t reporting_times);
   // Workers [first, end) into `tally`, and their columns into run.store (exact) or tally.streamed.
   static void accumulate(PopulationRunContext& run, std::uint64_t first, std::uint64_t end,
                          BlockTally& tally);

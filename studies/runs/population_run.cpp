@@ -31,7 +31,7 @@ namespace {
 std::vector<ColumnSketch> task_columns(OutcomeForm form, bool exact, std::size_t times) {
   switch (form) {
     case OutcomeForm::decay_rate:
-      return HeldClosedFormTask::columns(exact);
+      return HeldClosedFormTask::columns(exact, times);
     case OutcomeForm::sampled_capacity:
       return LoadHistoryTask::columns(exact, times);
     case OutcomeForm::phases:
@@ -187,7 +187,10 @@ class PopulationRun {
 
 bool population_run_is_exact(OutcomeForm form, std::uint64_t workers, std::size_t joints,
                              std::size_t reporting_times, std::uint64_t exact_value_limit) {
-  if (form == OutcomeForm::decay_rate) return workers <= kExactQuantileWorkerLimit;
+  // The closed form keeps its own budget (kExactQuantileWorkerLimit workers); a lowered exact_value_limit
+  // (a test comparing both routes) bounds its worker count too.
+  if (form == OutcomeForm::decay_rate)
+    return workers <= kExactQuantileWorkerLimit && stored_values_fit(workers, 1, exact_value_limit);
   return stored_values_fit(workers, joints * task_columns(form, true, reporting_times).size(),
                            exact_value_limit);
 }

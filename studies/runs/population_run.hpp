@@ -50,15 +50,17 @@ namespace ergopop::studies {
 inline constexpr std::uint64_t kExactQuantileWorkerLimit = 20'000'000;
 
 // Whether a run keeps every worker's outcome (exact quantiles, figure histograms) rather than sketches: the
-// closed form up to kExactQuantileWorkerLimit workers, the other forms while their columns fit
-// (stored_values_fit under `exact_value_limit`).
+// closed form up to kExactQuantileWorkerLimit workers (and no more than `exact_value_limit` workers, a
+// test's way to compare both routes), the other forms while their columns fit (stored_values_fit under
+// `exact_value_limit`).
 [[nodiscard]] bool population_run_is_exact(OutcomeForm form, std::uint64_t workers, std::size_t joints,
                                            std::size_t reporting_times,
                                            std::uint64_t exact_value_limit = kExactValueLimit);
 
 // A held posture: `evaluator` of OutcomeForm decay_rate or sampled_capacity (std::invalid_argument for
 // phases). `figure_histograms`: also fill JointPopulation's histograms (exact mode only; see run_study.hpp).
-// `exact_value_limit`: the stored values beyond which a load history streams (tests lower it to compare both
+// `exact_value_limit`: the stored values beyond which a load history streams, and the closed form's workers
+// beyond which it streams when lower than kExactQuantileWorkerLimit (tests lower it to compare both
 // routes).
 PopulationSummary run_population(const Study& study, const PopulationEvaluator& evaluator,
                                  std::uint64_t workers, const engine::RunOptions& options,

@@ -53,9 +53,8 @@ struct PopulationRunContext {
   // percentiles that fall among the workers exhausted by t become NaN. The load-history form stores the
   // exhausted as kExhaustedCapacity, so the others are the non-exhausted workers' HS at that rank; the exact
   // closed form ranks the non-exhausted alone (studies/runs/held_capacity_percentiles.hpp), so the rule only
-  // confirms its NaNs. The closed form's sketch (beyond kExactQuantileWorkerLimit) ranks every worker's
-  // exp(−rate·t) from one sketch of the rates: there the exhausted workers' model values, each below its own
-  // load, can still interleave with the non-exhausted ones at the low ranks past the exhausted share.
+  // confirms its NaNs. The streamed routes (beyond their exact limits) rank the exhausted below every
+  // capacity in their CapacitySketch, which applies the same rule itself (studies/runs/capacity_sketch.hpp).
   void apply_exhausted_rule(const JointTally& tally, JointPopulation& out) const {
     for (std::size_t t = 0; t < out.normalized_strength.size(); ++t)
       out.normalized_strength[t] = with_exhausted(out.normalized_strength[t], workers, tally.exhausted[t]);
