@@ -1,5 +1,6 @@
 #include "models/published_strength_law.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -7,6 +8,8 @@
 #include <string>
 #include <utility>
 
+#include "models/anderson_2007_domain.hpp"
+#include "models/harbo_2012_domain.hpp"
 #include "models/harbo_2012_strength.hpp"
 #include "models/single_subject_torque_angle.hpp"
 
@@ -48,17 +51,27 @@ double action_direction(JointAction action) {
   }
 }
 
+namespace {
+
+// Harbo 2012's age terms are evaluated inside its subjects' ages (models/harbo_2012_domain.hpp).
+double harbo_age(double age_years) {
+  return std::clamp(age_years, kHarbo2012YoungestAgeYears, kHarbo2012OldestAgeYears);
+}
+
+}  // namespace
+
 double PublishedStrengthLaw::cap_at(double age_years, double stature_m, double mass_kg) const noexcept {
   if (!has_cap) return std::numeric_limits<double>::infinity();
-  const double cap_nm =
-      cap_constant_nm + cap_per_year_nm * age_years + cap_per_m_nm * stature_m + cap_per_kg_nm * mass_kg;
+  const double cap_nm = cap_constant_nm + cap_per_year_nm * harbo_age(age_years) + cap_per_m_nm * stature_m +
+                        cap_per_kg_nm * mass_kg;
   return cap_nm > 0.0 ? cap_nm : 0.0;
 }
 
 PublishedStrengthParts PublishedStrengthLaw::parts(double age_years, double stature_m,
                                                    double mass_kg) const noexcept {
   PublishedStrengthParts out;
-  out.active_mean_nm = constant_nm + per_year_nm * age_years + per_m_nm * stature_m + per_kg_nm * mass_kg;
+  out.active_mean_nm =
+      constant_nm + per_year_nm * harbo_age(age_years) + per_m_nm * stature_m + per_kg_nm * mass_kg;
   out.active_sd_nm = sd_constant_nm;
   out.cap_nm = cap_at(age_years, stature_m, mass_kg);
   if (!has_level) return out;
@@ -82,12 +95,14 @@ PublishedStrengthLaw anderson_2007_law(JointAction action, Sex sex, double angle
   law.source = PublishedStrengthSource::anderson_2007;
   law.has_level = true;
   const double shortening_rad_s = action_direction(action) * rate_rad_s;
+  // Outside the angles Anderson's curves are given over, the range's edge (models/anderson_2007_domain.hpp).
+  const double angle_in_range_rad = anderson_2007_angle_in_range(action, angle_rad);
   for (std::size_t g = 0; g < kAnderson2007AgeGroups; ++g) {
     const auto group = static_cast<Anderson2007AgeGroup>(g);
     const Anderson2007Parameters mean = *anderson_2007_mean(action, sex, group);
-    law.factor_m_s2[g] = kAnderson2007GravityM_S2 * anderson_2007_angle_factor(mean, angle_rad) *
+    law.factor_m_s2[g] = kAnderson2007GravityM_S2 * anderson_2007_angle_factor(mean, angle_in_range_rad) *
                          anderson_2007_velocity_factor(mean, shortening_rad_s);
-    law.passive_nm[g] = anderson_2007_passive_nm(mean, angle_rad);
+    law.passive_nm[g] = anderson_2007_passive_nm(mean, angle_in_range_rad);
     law.level_mean[g] = mean.c1;
     law.level_sd[g] = anderson_2007_sd(action, sex, group)->c1;
   }

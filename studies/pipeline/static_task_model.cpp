@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
-#include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "models/joint_table.hpp"
 #include "models/strength_profile.hpp"
 #include "studies/input/input_error.hpp"
+#include "studies/pipeline/published_strength_notes.hpp"
 
 namespace ergopop::studies {
 
@@ -77,30 +75,6 @@ void set_published_strength(const Study& study, const OutcomeJointSpec& spec, mo
   }
 }
 
-// Where a published law's bound (models/published_strength_law.hpp, Anderson 2007) replaces the strength of
-// the study's reference worker of either sex at the task posture: from which percentile up. "" otherwise.
-std::string bound_note(const Study& study, const ReportedJoint& joint) {
-  std::string note;
-  for (models::Sex sex : {models::Sex::male, models::Sex::female}) {
-    const std::size_t s = static_cast<std::size_t>(models::sex_index(sex));
-    const models::PublishedStrengthLaw& law = joint.published_law[s];
-    if (!law.has_cap) continue;
-    const double age = study.population.age_years ? (*study.population.age_years)[s].middle_years() : 0.0;
-    const models::PublishedStrengthParts parts =
-        law.parts(age, study.population.reference_stature_m, study.population.reference_mass_kg);
-    const double unbounded_nm = parts.active_mean_nm + parts.passive_nm;
-    if (!(unbounded_nm + 3.0 * parts.active_sd_nm > parts.cap_nm)) continue;
-    const double z = parts.active_sd_nm > 0.0 ? (parts.cap_nm - unbounded_nm) / parts.active_sd_nm : 0.0;
-    const double percentile = 50.0 * std::erfc(-z / std::numbers::sqrt2);
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(1) << (note.empty() ? "" : "; ") << "joint '" << joint.label
-        << "': the bound " << parts.cap_nm << " N·m replaces the strength of the reference "
-        << models::to_string(sex) << " worker above the " << percentile << "th percentile";
-    note += out.str();
-  }
-  return note;
-}
-
 }  // namespace
 
 void StaticTaskModel::add_provenance(std::string_view provenance) {
@@ -157,7 +131,7 @@ StaticTaskModel::StaticTaskModel(const Study& study, std::span<const double> cal
     if (spec.strength.model != "calibrated") {
       set_published_strength(study, spec, action, joint);
       add_provenance(models::published_strength_provenance(joint.published_law[0].source));
-      add_provenance(bound_note(study, joint));
+      add_provenance(published_strength_notes(study, spec, joint));
       joints_.push_back(std::move(joint));
       continue;
     }

@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "models/anderson_2007_domain.hpp"
 #include "models/harbo_2012_strength.hpp"
 
 namespace ergopop::models {
@@ -42,9 +43,15 @@ TEST(PublishedStrengthLaw, Anderson2007IsBoundedByHarbosPredictionPlusThreeResid
   EXPECT_NEAR(law.cap_at(25.0, 1.759, 78.9), 320.073, 1e-9);
   const PublishedStrengthParts parts = law.parts(25.0, 1.759, 78.9);
   EXPECT_NEAR(parts.cap_nm, 320.073, 1e-9);
-  // At 80° the unbounded sum is far above (the passive exponential alone 0.476·e^(5.91·1.3963) = 1822 N·m):
-  // every percentile is the cap.
-  EXPECT_GT(parts.active_mean_nm + parts.passive_nm, 1800.0);
+  // At 80° the law is evaluated at the measured range's edge, 1.3 rad (models/anderson_2007_domain.hpp),
+  // where the unbounded sum is still far above (the passive term alone about 943 N·m, the direct evaluation
+  // at 1.3 rad; at 80° it was 1822 N·m): every percentile is the cap.
+  EXPECT_NEAR(
+      parts.passive_nm,
+      anderson_2007_strength(JointAction::hip_extension, Sex::male, 25.0, 1.759, 78.9, 1.3, 0.0).passive_nm,
+      1e-9);
+  EXPECT_LT(parts.passive_nm, 1100.0);
+  EXPECT_GT(parts.active_mean_nm + parts.passive_nm, 1000.0);
   EXPECT_EQ(strength_at_percentile(parts.total(), 0.0), parts.cap_nm);
   EXPECT_EQ(strength_at_percentile(parts.total(), -1.645), parts.cap_nm);
   // Every action has a bound, and Harbo's laws none (they are the measurement).
@@ -167,6 +174,40 @@ TEST(PublishedStrengthLaw, Harbo2012AngleNamesItsSingleSubjectShapeAndRefusesUnc
        {JointAction::elbow_extension, JointAction::shoulder_abduction, JointAction::shoulder_adduction,
         JointAction::wrist_flexion, JointAction::knee_extension})
     EXPECT_THROW(harbo_2012_angle_law(action, Sex::male, 0.5), std::invalid_argument) << to_string(action);
+}
+
+// The measured domains (models/anderson_2007_domain.hpp, models/harbo_2012_domain.hpp): outside its
+// angles an Anderson law is the law at the range's edge (hip 1.3 rad, knee 0 and 1.8 rad, ankle −0.6 and
+// 0.5 rad, the article's ranges as quoted), inside it follows the angle; Harbo's age term stops at 15 and 83.
+TEST(PublishedStrengthLaw, AndersonIsEvaluatedInsideItsMeasuredAngles) {
+  const auto total = [](JointAction action, double angle_rad) {
+    const PublishedStrengthParts p =
+        anderson_2007_law(action, Sex::male, angle_rad, 0.0).parts(25.0, 1.76, 79.0);
+    return p.active_mean_nm + p.passive_nm;
+  };
+  EXPECT_EQ(total(JointAction::hip_extension, 1.396), total(JointAction::hip_extension, 1.3));  // 80° → 74.5°
+  EXPECT_EQ(total(JointAction::hip_flexion, -0.9), total(JointAction::hip_flexion, -0.5));
+  EXPECT_EQ(total(JointAction::knee_extension, 2.2), total(JointAction::knee_extension, 1.8));
+  EXPECT_EQ(total(JointAction::knee_flexion, -0.1), total(JointAction::knee_flexion, 0.0));
+  EXPECT_EQ(total(JointAction::ankle_plantarflexion, 0.7), total(JointAction::ankle_plantarflexion, 0.5));
+  EXPECT_EQ(total(JointAction::ankle_dorsiflexion, -0.8), total(JointAction::ankle_dorsiflexion, -0.6));
+  // Inside, the angle still moves the strength.
+  EXPECT_GT(std::abs(total(JointAction::hip_extension, 1.2) - total(JointAction::hip_extension, 1.3)), 0.1);
+  EXPECT_GT(std::abs(total(JointAction::knee_extension, 1.7) - total(JointAction::knee_extension, 1.8)), 0.1);
+  EXPECT_THROW(anderson_2007_angle_range(JointAction::elbow_flexion), std::invalid_argument);
+}
+
+TEST(PublishedStrengthLaw, HarboAgeTermStopsAtItsSubjectsAges) {
+  const PublishedStrengthLaw law = harbo_2012_law(JointAction::knee_extension, Sex::male);
+  const auto mean = [&](double age) { return law.parts(age, 1.80, 80.0).active_mean_nm; };
+  EXPECT_EQ(mean(90.0), mean(83.0));
+  EXPECT_EQ(mean(12.0), mean(15.0));
+  // Inside, the equation's own age slope (the worked example's man of 40: 198 N·m, harbo_2012_strength_test).
+  EXPECT_NEAR(mean(50.0) - mean(40.0), 10.0 * law.per_year_nm, 1e-9);
+  EXPECT_NE(law.per_year_nm, 0.0);
+  // The bound on Anderson's strength uses the same clamped age.
+  const PublishedStrengthLaw anderson = anderson_2007_law(JointAction::knee_extension, Sex::male, 1.0, 0.0);
+  EXPECT_EQ(anderson.cap_at(95.0, 1.8, 80.0), anderson.cap_at(83.0, 1.8, 80.0));
 }
 
 }  // namespace

@@ -218,11 +218,13 @@ TEST(PhaseAndersonStrength, EnduranceIsTheClosedFormOnTheExpandedHistory) {
   EXPECT_EQ(exhausted, 2);
 }
 
-// Knee flexed 133° for a man of 72 (over 70: the >65 group alone): beyond that group's active range,
-// θ > c3 + π/(2·c2) = 1.067 + π/2.62 = 2.266 rad = 129.8° (Table 3), and its passive term resists knee
-// extension (b2 = −10.519 N·m < 0), so none is added (one-sided): S = 0, the step cannot be held, and the
-// worker is exhausted as it starts (10 s), as the held posture treats a non-positive strength.
-TEST(PhaseAndersonStrength, AStepWithoutStrengthExhaustsAtItsStart) {
+// Knee flexed 133° for a man of 72 (over 70: the >65 group alone): beyond Anderson's measured knee range
+// (0 to 1.8 rad, models/anderson_2007_domain.hpp), so the step has the strength of the range's edge, 1.8 rad
+// (103.1°), where that group's active term is still cos(1.31·(1.8 − 1.067)) = 0.57 of its peak (at 133° the
+// unclamped law gave none: θ > c3 + π/(2·c2) = 2.266 rad). A worker whose strength is floored at 0
+// (z = −20) cannot hold the first step and is exhausted as the task starts, as the held posture treats a
+// non-positive strength.
+TEST(PhaseAndersonStrength, AStepBeyondTheMeasuredAngleHasTheStrengthOfTheEdge) {
   // The ankle dorsiflexed as far as the posture's range allows (20°), the trunk upright.
   const auto hold = [](double duration_s, double knee_deg) {
     const double ankle = std::min(20.0, knee_deg / 4);
@@ -240,19 +242,17 @@ TEST(PhaseAndersonStrength, AStepWithoutStrengthExhaustsAtItsStart) {
   const PhaseFatigueEvaluator evaluator(study, model, times);
   ASSERT_EQ(times.size(), 4U);  // 0, 5, 10, 15 s
   const WorkerDraws w = worker_of(models::Sex::male, 72.0, 1.75, 80.0, 0.0, 2.0);
-  EXPECT_EQ(strength_from_model(w, 133.0 / kRadToDeg, 0.0), 0.0);
-  EXPECT_EQ(evaluator.relative_load(0, 1, w), std::numeric_limits<double>::infinity());
-  const double f = evaluator.relative_load(0, 0, w);
-  ASSERT_LT(f, 0.5);
+  EXPECT_EQ(strength_from_model(w, 133.0 / kRadToDeg, 0.0), 0.0);  // the unclamped law
+  const double edge_nm = strength_from_model(w, 1.8, 0.0);
+  EXPECT_GT(edge_nm, 50.0);
+  const double torque = torque_abs_nm(model, 1, w);
+  EXPECT_NEAR(evaluator.relative_load(0, 1, w), torque / edge_nm, 1e-12 * torque / edge_nm);
+  // No strength at all: exhausted at 0 s.
+  const WorkerDraws weak = worker_of(models::Sex::male, 72.0, 1.75, 80.0, -20.0, 2.0);
+  EXPECT_EQ(evaluator.relative_load(0, 0, weak), std::numeric_limits<double>::infinity());
   std::vector<CycleProbe> probes(evaluator.probe_count());
   std::vector<double> capacity(times.size());
-  const ShiftOutcome got = evaluator.evaluate(0, w, probes, capacity);
-  EXPECT_EQ(got.endurance_s, 10.0);
-  EXPECT_EQ(got.exhausted_cycle, 1.0);
-  // Up to 10 s the first hold: HS/HS_max = exp(−f·t/(60 m)) (the Ma model's eq. 1); then exhausted.
-  EXPECT_NEAR(capacity[1], std::exp(-f * 5.0 / 120.0), 1e-12);
-  EXPECT_NEAR(capacity[2], std::exp(-f * 10.0 / 120.0), 1e-12);
-  EXPECT_EQ(capacity[3], kExhaustedCapacity);
+  EXPECT_EQ(evaluator.evaluate(0, weak, probes, capacity).endurance_s, 0.0);
 }
 
 }  // namespace

@@ -218,13 +218,14 @@ TEST(PhaseCompartmentAnderson, SquatMatchesTheExpandedReduction) {
   }
 }
 
-// Knee flexed 133° for a man of 72 (the >65 group alone): beyond that group's active range (θ > c3 + π/(2·c2)
-// = 129.8°, Table 3, models/anderson_2007_strength.cpp) and its passive term resists knee extension, so none
-// is added and S = 0 (tests/studies/pipeline/phase_anderson_strength_test.cpp): the worker cannot hold the
-// 133° step and is exhausted as it starts. Before it, a hold at 40° of f = |τ|/S from the model's function:
-// c(t) = c* + (1 − c*)·e^{−R t}, c* = 1 − F·f/R (the reduction's closed form; F = 0.00755 s⁻¹, R = 0.00075
-// s⁻¹ for the trunk). Reported at t = 0, 2.5, …, 15 s; the probe at 10 s is the unholdable step's
-// start (the capacity there is reported, the last before exhaustion) and 12.5 s falls inside it.
+// Knee flexed 133° for a man of 72 (the >65 group alone): the unclamped law has no strength there (beyond
+// that group's active range, θ > c3 + π/(2·c2) = 129.8°, Table 3), but the step lies beyond Anderson's
+// measured knee range and takes the strength of its edge, 1.8 rad (models/anderson_2007_domain.hpp), which
+// the deep knee's torque still exceeds at the capacity left (f ≥ c at the step's start): the worker is
+// exhausted as the 133° step starts. Before it, a hold at 40° of f = |τ|/S from the model's function: c(t) =
+// c* + (1 − c*)·e^{−R t}, c* = 1 − F·f/R (the reduction's closed form; F = 0.00755 s⁻¹, R = 0.00075 s⁻¹ for
+// the trunk). Reported at t = 0, 2.5, …, 15 s; the probe at 10 s is the unholdable step's start (the capacity
+// there is reported, the last before exhaustion) and 12.5 s falls inside it.
 TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
   const WorkerDraws w = worker_of(models::Sex::male, 72.0, 1.75, 80.0, 0.0);
   const models::ThreeCompartmentParameters p = trunk();
@@ -278,12 +279,11 @@ TEST(PhaseCompartmentAnderson, AStepWithoutStrengthExhaustsAtItsStart) {
   }
 }
 
-// The squat, a 3 s hold of the knees at 133° (unholdable for men over 70, the >65 group alone: its active
-// range ends at 129.8°, Table 3, and its passive term resists, so S = 0, f = ∞ in their lanes) and a 2 s rest
-// over 1200 s, 256 workers aged 20–85: the eight-lane route bitwise as the per-worker one, without
-// allocation, and its count of the capable per loaded step equal to the number of workers whose relative load
-// at that step (PhaseFatigueEvaluator::relative_load, the Ma kernel's reading of the same strength) is
-// below 1.
+// The squat, a 3 s hold of the knees at 133° (beyond Anderson's measured knee range: the strength of its
+// edge, 1.8 rad, models/anderson_2007_domain.hpp, so no lane is without strength) and a 2 s rest over 1200 s,
+// 256 workers aged 20–85: the eight-lane route bitwise as the per-worker one, without allocation, and its
+// count of the capable per loaded step equal to the number of workers whose relative load at that step
+// (PhaseFatigueEvaluator::relative_load, the Ma kernel's reading of the same strength) is below 1.
 TEST(PhaseCompartmentAnderson, BatchSameBitsAsPerWorkerAndCapableByEachStepsStrength) {
   const Study study =
       study_of("  reporting_interval_s: 7\n  phases:\n    - motion: {file: " + squat_clip() + "}\n" +
@@ -336,14 +336,15 @@ TEST(PhaseCompartmentAnderson, BatchSameBitsAsPerWorkerAndCapableByEachStepsStre
       }
     }
     EXPECT_EQ(capable, want_capable) << j;
-    // Both outcomes at the hip (more than 5 of 256 exhausted); at the knee every worker is exhausted, the men
-    // over 70 among them by the step they cannot hold.
+    // Both outcomes at the hip (more than 5 of 256 exhausted); at the knee every worker is exhausted. No step
+    // is without strength: the 133° step takes the strength of Anderson's measured range's edge (1.8 rad),
+    // where the unclamped law gave the men over 70 none.
     if (j == 0) {
       EXPECT_GT(exhausted, 5);
       EXPECT_GT(sustained, 100);
     } else {
       EXPECT_EQ(exhausted, 256);
-      EXPECT_GT(unholdable, 10);
+      EXPECT_EQ(unholdable, 0);
     }
   }
 }
