@@ -49,11 +49,12 @@ class CycleReporting {
   [[nodiscard]] ShiftOutcome no_strength(std::span<double> capacity_out) const noexcept;
   // From the cycle pass (`cycle`: the cycle's map and critical capacity; `probes`: per probe) to the
   // outcome. `exhaustion_in_cycle(c, limit_s)`: the kernel's exact time of exhaustion within a cycle that
-  // starts at capacity c and lasts limit_s, or ∞.
+  // starts at capacity c and lasts limit_s, or ∞. The capacities from reporting time `first_time` on only
+  // (the work–rest search reads the last alone).
   template <typename ExactPass>
   [[nodiscard]] ShiftOutcome outcome(const CycleProbe& cycle, std::span<const CycleProbe> probes,
-                                     std::span<double> capacity_out,
-                                     const ExactPass& exhaustion_in_cycle) const noexcept;
+                                     std::span<double> capacity_out, const ExactPass& exhaustion_in_cycle,
+                                     std::size_t first_time = 0) const noexcept;
 
   double duration_s_ = 0.0;
   double cycle_s_ = 0.0;
@@ -70,8 +71,8 @@ class CycleReporting {
 
 template <typename ExactPass>
 ShiftOutcome CycleReporting::outcome(const CycleProbe& cycle, std::span<const CycleProbe> probes,
-                                     std::span<double> capacity_out,
-                                     const ExactPass& exhaustion_in_cycle) const noexcept {
+                                     std::span<double> capacity_out, const ExactPass& exhaustion_in_cycle,
+                                     std::size_t first_time) const noexcept {
   ShiftOutcome out;
   const std::size_t times = time_cycle_.size();
   // The first cycle that starts at or below its critical capacity (the cut last one has its own).
@@ -90,7 +91,7 @@ ShiftOutcome CycleReporting::outcome(const CycleProbe& cycle, std::span<const Cy
       break;
     }
   }
-  for (std::size_t t = 0; t < times; ++t) {
+  for (std::size_t t = first_time; t < times; ++t) {
     if (out.endurance_s < times_s_[t]) {
       capacity_out[t] = kExhaustedCapacity;
       continue;

@@ -59,6 +59,15 @@ template <std::size_t L>
   return {{{body[0]}, {body[1]}, {body[2]}, {body[3]}, {body[4]}, {body[5]}}};
 }
 
+// What the work–rest search keeps per worker and joint of the prepared task (PhaseKernel::cycle_batch): the
+// cycle's map and critical capacity (critical NaN: no strength) and, when a cycle started at capacity 1
+// exhausts (critical ≥ 1), the exact pass's offset of exhaustion in it over the whole cycle (∞: none found;
+// NaN when not evaluated). A rest appended after the cycle changes neither.
+struct PreparedCycle {
+  CycleProbe cycle;
+  double exhaustion_from_full_s = std::numeric_limits<double>::quiet_NaN();
+};
+
 template <class Law>
 class PhaseKernel : public CycleReporting {
  public:
@@ -82,11 +91,38 @@ class PhaseKernel : public CycleReporting {
                       std::span<ShiftOutcome> out,
                       std::span<std::uint64_t> capable_per_step = {}) const noexcept;
 
+  // The work–rest search's route (studies/runs/work_rest_search.hpp), in two parts. First, on the prepared
+  // task's kernel: per lane of `batch` (the first `lanes`), the cycle's map and critical capacity bitwise as
+  // evaluate_batch's pass makes them (critical NaN for a lane without strength); probes: scratch as
+  // evaluate_batch's. Allocation-free.
+  void cycle_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes, std::span<CycleProbe> probes,
+                   std::span<PreparedCycle> cycle_out) const noexcept;
+  // Then, on the kernel of that task with one rest appended to its cycle (PhaseTaskModel's rested
+  // constructor: the model's last step is that rest): the eight workers of `batch` (the first `lanes`),
+  // whose prepared cycles are `prepared` (cycle_batch above), bitwise as evaluate_batch gives their outcomes
+  // and their capacities at the last reporting time (capacity_out's last entry per lane; the others are left
+  // as they were). The appended rest's map and probes follow from the prepared cycle as in cycle_pass's
+  // rest segment (a rest moves no critical capacity); when the shift's cut end or the last reporting time
+  // falls inside the prepared cycle, the pass runs up to that probe only. Sizes as evaluate_batch's.
+  void evaluate_batch_after_rest(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                 std::span<const PreparedCycle> prepared, std::span<CycleProbe> probes,
+                                 std::span<double> capacity_out, std::span<ShiftOutcome> out) const noexcept;
+
  protected:
   // `laws`: joint j's step law at j. `model` must outlive this.
   PhaseKernel(double duration_s, const PhaseTaskModel& model, std::span<const double> times_s,
               std::vector<Law> laws)
-      : CycleReporting(duration_s, model, times_s), model_(&model), laws_(std::move(laws)) {}
+      : CycleReporting(duration_s, model, times_s), model_(&model), laws_(std::move(laws)) {
+    // Whether the exact pass over a whole cycle, and over the cut one, takes every step but the last whole
+    // (each step's min(Δt, limit − start) is its Δt): then a rested task's exact pass from a full capacity
+    // is its prepared task's (PreparedCycle::exhaustion_from_full_s).
+    const std::vector<double>& dt = model.step_duration_s();
+    const std::vector<double>& start = model.step_start_s();
+    for (std::size_t s = 0; s + 1 < dt.size(); ++s) {
+      fits_in_cycle_ = fits_in_cycle_ && cycle_s_ - start[s] >= dt[s];
+      fits_in_partial_ = fits_in_partial_ && partial_s_ - start[s] >= dt[s];
+    }
+  }
 
   // A worker of body factors `body`, one strength `strength_nm` (none when not positive: MET 0) or one per
   // step, and its own part of the law.
@@ -100,16 +136,21 @@ class PhaseKernel : public CycleReporting {
 
   const PhaseTaskModel* model_;
   std::vector<Law> laws_;
+  bool fits_in_cycle_ = true;
+  bool fits_in_partial_ = true;
 
  private:
   // One pass over the cycle for L lanes (`strength`: strength_lanes.hpp's Lanes of L): each lane's cycle
   // map and critical capacity, its probes (lane-major, L × probe_count()), per step the capable among the
   // first `lanes` lanes with strength, and per lane the largest reach of its work steps (NaN ignored).
+  // Stopped once probes [0, probe_end) are written (then `cycle` is not set and `reach` covers the steps
+  // passed).
   template <bool kExact, std::size_t L, class Lanes>
   void cycle_pass(std::size_t j, const LaneBodies<L>& body, const Lanes& strength,
                   const std::array<Worker, L>& worker, std::size_t lanes, std::span<CycleProbe> probes,
                   std::array<CycleProbe, L>& cycle, std::array<double, L>& reach,
-                  std::span<std::uint64_t> capable_per_step) const noexcept;
+                  std::span<std::uint64_t> capable_per_step,
+                  std::size_t probe_end = std::numeric_limits<std::size_t>::max()) const noexcept;
   // One worker (`Strength`: SingleStrength or WorkerStepStrength): the exact cycle pass and the outcome.
   template <class Strength>
   [[nodiscard]] ShiftOutcome evaluate_with(std::size_t j, const LaneBodies<1>& body, const Strength& strength,
@@ -125,6 +166,27 @@ class PhaseKernel : public CycleReporting {
   template <class Strength>
   [[nodiscard]] double exhaustion_in_cycle(std::size_t j, const LaneBodies<1>& body, const Strength& strength,
                                            const Worker& worker, double c, double limit_s) const noexcept;
+  // The pass over the cycle for the eight lanes of `batch`, then again exactly for a lane with strength that
+  // the fast arithmetic does not cover: per lane its body factors, own law part, cycle and probes.
+  template <class Lanes>
+  void lane_cycles(std::size_t j, const WorkerBatch& batch, std::size_t lanes, const Lanes& strength,
+                   std::span<CycleProbe> probes, LaneBodies<kWorkerBatch>& body,
+                   std::array<Worker, kWorkerBatch>& worker, std::array<CycleProbe, kWorkerBatch>& cycle,
+                   std::span<std::uint64_t> capable_per_step) const noexcept;
+  // Per lane of `batch` its body factors and own law part.
+  void lane_setup(std::size_t j, const WorkerBatch& batch, LaneBodies<kWorkerBatch>& body,
+                  std::array<Worker, kWorkerBatch>& worker) const noexcept;
+  // The probes [0, probe_end) by the pass (exactly again for a lane the fast arithmetic does not cover).
+  template <class Lanes>
+  void lane_probes(std::size_t j, std::size_t lanes, const Lanes& strength, std::size_t probe_end,
+                   const LaneBodies<kWorkerBatch>& body, const std::array<Worker, kWorkerBatch>& worker,
+                   std::span<CycleProbe> probes) const noexcept;
+  // The probes of the prepared cycle that the target reads and the pass must give: [0, end).
+  [[nodiscard]] std::size_t prepared_probe_end() const noexcept;
+  template <class Lanes>
+  void rested_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes, const Lanes& strength,
+                    std::span<const PreparedCycle> prepared, std::span<CycleProbe> probes,
+                    std::span<double> capacity_out, std::span<ShiftOutcome> out) const noexcept;
   template <class Lanes>
   void evaluate_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes, const Lanes& strength,
                       std::span<CycleProbe> probes, std::span<double> capacity_out,
@@ -137,6 +199,11 @@ inline double larger(double current, double candidate) noexcept {
   return candidate > current ? candidate : current;  // NaN candidates (0·∞) leave current
 }
 
+template <std::size_t L>
+[[nodiscard]] inline LaneBodies<1> lane_body(const LaneBodies<L>& body, std::size_t l) noexcept {
+  return one_lane(TorqueCoefficients{body[0][l], body[1][l], body[2][l], body[3][l], body[4][l], body[5][l]});
+}
+
 }  // namespace detail
 
 template <class Law>
@@ -144,8 +211,8 @@ template <bool kExact, std::size_t L, class Lanes>
 void PhaseKernel<Law>::cycle_pass(std::size_t j, const LaneBodies<L>& body, const Lanes& strength,
                                   const std::array<Worker, L>& worker, std::size_t lanes,
                                   std::span<CycleProbe> probes, std::array<CycleProbe, L>& cycle,
-                                  std::array<double, L>& reach,
-                                  std::span<std::uint64_t> capable_per_step) const noexcept {
+                                  std::array<double, L>& reach, std::span<std::uint64_t> capable_per_step,
+                                  std::size_t probe_end) const noexcept {
   using detail::larger;
   const Law& law = laws_[j];
   const std::vector<TorqueCoefficients>& k = model_->coefficients(j);
@@ -174,6 +241,7 @@ void PhaseKernel<Law>::cycle_pass(std::size_t j, const LaneBodies<L>& body, cons
         for (std::size_t l = 0; l < L; ++l)
           probes[l * probe_count + p] = {{a[l] * g, b[l] * g + (1.0 - g)}, critical[l]};
       }
+      if (p >= probe_end) return;
       const double g = law.rest_keep(s, dt[s]);
       for (std::size_t l = 0; l < L; ++l) {
         a[l] *= g;
@@ -210,6 +278,7 @@ void PhaseKernel<Law>::cycle_pass(std::size_t j, const LaneBodies<L>& body, cons
               larger(critical[l], (larger(run_max[l], bound(f, up, vp)) - b0[l]) / a0[l])};
         }
       }
+      if (p >= probe_end) return;
       const std::size_t next =
           p < probe_count && probe_step_[p] < segment.end_step ? probe_step_[p] : segment.end_step;
       for (std::size_t step = s; step < next; ++step) {
@@ -339,42 +408,192 @@ void PhaseKernel<Law>::evaluate_batch(std::size_t j, const WorkerBatch& batch, s
 
 template <class Law>
 template <class Lanes>
+void PhaseKernel<Law>::lane_cycles(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                   const Lanes& strength, std::span<CycleProbe> probes,
+                                   LaneBodies<kWorkerBatch>& body, std::array<Worker, kWorkerBatch>& worker,
+                                   std::array<CycleProbe, kWorkerBatch>& cycle,
+                                   std::span<std::uint64_t> capable_per_step) const noexcept {
+  constexpr std::size_t L = kWorkerBatch;
+  const std::size_t probe_count = probe_offset_s_.size();
+  lane_setup(j, batch, body, worker);
+  std::array<double, L> reach;
+  cycle_pass<false, L>(j, body, strength, worker, lanes, probes, cycle, reach, capable_per_step);
+  for (std::size_t l = 0; l < lanes; ++l) {
+    // A step the fast arithmetic does not cover (Ma: a long frame, a tiny m, a step that cannot be held):
+    // the lane again, exactly.
+    if (!strength.has_strength(l) || reach[l] <= Law::kFastReach) continue;
+    std::array<CycleProbe, 1> lane_cycle{cycle[l]};
+    std::array<double, 1> unused;
+    cycle_pass<true, 1>(j, detail::lane_body(body, l), one_lane(strength.lane(l)), {worker[l]}, 1,
+                        probes.subspan(l * probe_count, probe_count), lane_cycle, unused, {});
+    cycle[l] = lane_cycle[0];
+  }
+}
+
+template <class Law>
+template <class Lanes>
 void PhaseKernel<Law>::evaluate_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                                       const Lanes& strength, std::span<CycleProbe> probes,
                                       std::span<double> capacity_out, std::span<ShiftOutcome> out,
                                       std::span<std::uint64_t> capable_per_step) const noexcept {
-  constexpr std::size_t L = kWorkerBatch;
-  const ReportedJoint& joint = model_->strengths().joints()[j];
   const std::size_t probe_count = probe_offset_s_.size();
   const std::size_t time_count = time_cycle_.size();
-  std::array<Worker, L> worker;
-  LaneBodies<L> body{};
-  for (std::size_t l = 0; l < L; ++l) {
+  LaneBodies<kWorkerBatch> body{};
+  std::array<Worker, kWorkerBatch> worker;
+  std::array<CycleProbe, kWorkerBatch> cycle;
+  lane_cycles(j, batch, lanes, strength, probes, body, worker, cycle, capable_per_step);
+  for (std::size_t l = 0; l < lanes; ++l) {
+    const std::span<double> lane_capacity = capacity_out.subspan(l * time_count, time_count);
+    out[l] = strength.has_strength(l)
+                 ? finish(j, detail::lane_body(body, l), strength.lane(l), worker[l], cycle[l],
+                          probes.subspan(l * probe_count, probe_count), lane_capacity)
+                 : no_strength(lane_capacity);
+  }
+}
+
+template <class Law>
+void PhaseKernel<Law>::cycle_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                   std::span<CycleProbe> probes,
+                                   std::span<PreparedCycle> cycle_out) const noexcept {
+  with_strength_lanes(model_->step_strength(j), model_->strengths().joints()[j], batch,
+                      [&](const auto& strength) {
+                        LaneBodies<kWorkerBatch> body{};
+                        std::array<Worker, kWorkerBatch> worker;
+                        std::array<CycleProbe, kWorkerBatch> cycle;
+                        lane_cycles(j, batch, lanes, strength, probes, body, worker, cycle, {});
+                        for (std::size_t l = 0; l < lanes; ++l) {
+                          PreparedCycle& out = cycle_out[l];
+                          out = PreparedCycle{};
+                          if (!strength.has_strength(l)) {
+                            out.cycle.critical = std::numeric_limits<double>::quiet_NaN();
+                            continue;
+                          }
+                          out.cycle = cycle[l];
+                          if (cycle[l].critical >= 1.0)
+                            out.exhaustion_from_full_s =
+                                exhaustion_in_cycle(j, detail::lane_body(body, l), strength.lane(l),
+                                                    worker[l], 1.0, std::numeric_limits<double>::infinity());
+                        }
+                      });
+}
+
+template <class Law>
+void PhaseKernel<Law>::lane_setup(std::size_t j, const WorkerBatch& batch, LaneBodies<kWorkerBatch>& body,
+                                  std::array<Worker, kWorkerBatch>& worker) const noexcept {
+  const ReportedJoint& joint = model_->strengths().joints()[j];
+  for (std::size_t l = 0; l < kWorkerBatch; ++l) {
     worker[l] = Law::worker(batch.resistance_min[joint.group_slot][l]);
     const TorqueCoefficients factors = body_factors(batch.stature_m[l], batch.mass_kg[l]);
     for (std::size_t i = 0; i < 6; ++i) body[i][l] = factors[i];
   }
-  std::array<CycleProbe, L> cycle;
-  std::array<double, L> reach;
-  cycle_pass<false, L>(j, body, strength, worker, lanes, probes, cycle, reach, capable_per_step);
+}
+
+template <class Law>
+template <class Lanes>
+void PhaseKernel<Law>::lane_probes(std::size_t j, std::size_t lanes, const Lanes& strength,
+                                   std::size_t probe_end, const LaneBodies<kWorkerBatch>& body,
+                                   const std::array<Worker, kWorkerBatch>& worker,
+                                   std::span<CycleProbe> probes) const noexcept {
+  // A lane whose steps before the stop all stay within the fast arithmetic's reach has there the bits of
+  // the exact pass (exp_small is the fast polynomial up to kFastReach), so re-passing it as lane_cycles would
+  // after the whole cycle gives its probes unchanged.
+  const std::size_t probe_count = probe_offset_s_.size();
+  std::array<CycleProbe, kWorkerBatch> cycle;
+  std::array<double, kWorkerBatch> reach;
+  cycle_pass<false, kWorkerBatch>(j, body, strength, worker, lanes, probes, cycle, reach, {}, probe_end);
   for (std::size_t l = 0; l < lanes; ++l) {
-    const std::span<CycleProbe> lane_probes = probes.subspan(l * probe_count, probe_count);
+    if (!strength.has_strength(l) || reach[l] <= Law::kFastReach) continue;
+    std::array<CycleProbe, 1> lane_cycle;
+    std::array<double, 1> unused;
+    cycle_pass<true, 1>(j, detail::lane_body(body, l), one_lane(strength.lane(l)), {worker[l]}, 1,
+                        probes.subspan(l * probe_count, probe_count), lane_cycle, unused, {}, probe_end);
+  }
+}
+
+template <class Law>
+std::size_t PhaseKernel<Law>::prepared_probe_end() const noexcept {
+  const double rest_start_s = model_->step_start_s()[model_->step_count() - 1];
+  std::size_t end = 0;
+  const auto needs = [&](std::size_t p) {
+    if (probe_offset_s_[p] > 0.0 && probe_offset_s_[p] < rest_start_s) end = std::max(end, p + 1);
+  };
+  if (partial_s_ > 0.0) needs(end_probe_);
+  if (!time_probe_.empty()) needs(time_probe_.back());
+  return end;
+}
+
+template <class Law>
+void PhaseKernel<Law>::evaluate_batch_after_rest(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                                 std::span<const PreparedCycle> prepared,
+                                                 std::span<CycleProbe> probes, std::span<double> capacity_out,
+                                                 std::span<ShiftOutcome> out) const noexcept {
+  with_strength_lanes(model_->step_strength(j), model_->strengths().joints()[j], batch,
+                      [&](const auto& strength) {
+                        rested_lanes(j, batch, lanes, strength, prepared, probes, capacity_out, out);
+                      });
+}
+
+template <class Law>
+template <class Lanes>
+void PhaseKernel<Law>::rested_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                    const Lanes& strength, std::span<const PreparedCycle> prepared,
+                                    std::span<CycleProbe> probes, std::span<double> capacity_out,
+                                    std::span<ShiftOutcome> out) const noexcept {
+  const Law& law = laws_[j];
+  const std::size_t probe_count = probe_offset_s_.size();
+  const std::size_t time_count = time_cycle_.size();
+  const std::size_t s = model_->step_count() - 1;
+  const double rest_start_s = model_->step_start_s()[s];
+  const double keep = law.rest_keep(s, model_->step_duration_s()[s]);
+  LaneBodies<kWorkerBatch> body{};
+  std::array<Worker, kWorkerBatch> worker;
+  lane_setup(j, batch, body, worker);
+  const std::size_t probe_end = prepared_probe_end();
+  if (probe_end > 0) lane_probes(j, lanes, strength, probe_end, body, worker, probes);
+  // The probes the target reads (the cut end's, the last reporting time's) that the pass has not given:
+  // in the appended rest, g of cycle_pass's rest segment at that offset, the same for every lane; at the
+  // cycle's start, the identity (as the pass gives it).
+  std::array<std::size_t, 2> rest_probe{};
+  std::array<double, 2> rest_probe_keep{};
+  std::size_t rest_probes = 0;
+  const auto add_rest_probe = [&](std::size_t p) {
+    if (p < probe_end || (rest_probes == 1 && rest_probe[0] == p)) return;
+    rest_probe[rest_probes] = p;
+    rest_probe_keep[rest_probes++] =
+        probe_offset_s_[p] < rest_start_s ? 1.0 : law.rest_keep_within(probe_offset_s_[p] - rest_start_s);
+  };
+  if (partial_s_ > 0.0) add_rest_probe(end_probe_);
+  add_rest_probe(time_probe_.back());
+  for (std::size_t l = 0; l < lanes; ++l) {
     const std::span<double> lane_capacity = capacity_out.subspan(l * time_count, time_count);
     if (!strength.has_strength(l)) {
       out[l] = no_strength(lane_capacity);
       continue;
     }
-    const LaneBodies<1> lane_body =
-        one_lane(TorqueCoefficients{body[0][l], body[1][l], body[2][l], body[3][l], body[4][l], body[5][l]});
-    std::array<CycleProbe, 1> lane_cycle{cycle[l]};
-    // A step the fast arithmetic does not cover (Ma: a long frame, a tiny m, a step that cannot be held):
-    // the lane again, exactly.
-    if (!(reach[l] <= Law::kFastReach)) {
-      std::array<double, 1> unused;
-      cycle_pass<true, 1>(j, lane_body, one_lane(strength.lane(l)), {worker[l]}, 1, lane_probes, lane_cycle,
-                          unused, {});
+    const CycleProbe& work = prepared[l].cycle;
+    const std::span<CycleProbe> lane = probes.subspan(l * probe_count, probe_count);
+    const double a = work.map.a;
+    const double b = work.map.b;
+    for (std::size_t r = 0; r < rest_probes; ++r) {
+      const double g = rest_probe_keep[r];
+      lane[rest_probe[r]] = probe_offset_s_[rest_probe[r]] < rest_start_s
+                                ? CycleProbe{}
+                                : CycleProbe{{a * g, b * g + (1.0 - g)}, work.critical};
     }
-    out[l] = finish(j, lane_body, strength.lane(l), worker[l], lane_cycle[0], lane_probes, lane_capacity);
+    const CycleProbe cycle{{a * keep, b * keep + (1.0 - keep)}, work.critical};
+    // The exact pass is a function of the start capacity and the limit: from a full capacity over whole
+    // prepared steps it is the prepared task's (the appended rest exhausts no one).
+    const double from_full_s = prepared[l].exhaustion_from_full_s;
+    const LaneBodies<1> one = detail::lane_body(body, l);
+    out[l] = outcome(
+        cycle, lane, lane_capacity,
+        [&](double c, double limit_s) {
+          if (c == 1.0 && !std::isnan(from_full_s) &&
+              (limit_s == cycle_s_ ? fits_in_cycle_ : limit_s == partial_s_ && fits_in_partial_))
+            return from_full_s;
+          return exhaustion_in_cycle(j, one, strength.lane(l), worker[l], c, limit_s);
+        },
+        time_count - 1);
   }
 }
 

@@ -78,6 +78,25 @@ class PopulationEvaluator {
       phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step);
   }
 
+  // Phases, the work–rest search's route (PhaseKernel::cycle_batch and evaluate_batch_after_rest), by joint
+  // j's fatigue model. Allocation-free.
+  void shift_cycle_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                         std::span<CycleProbe> probes, std::span<PreparedCycle> cycle_out) const noexcept {
+    if (compartment_->evaluates(j))
+      compartment_->cycle_batch(j, batch, lanes, probes, cycle_out);
+    else
+      phases_->cycle_batch(j, batch, lanes, probes, cycle_out);
+  }
+  void evaluate_shift_batch_after_rest(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
+                                       std::span<const PreparedCycle> prepared, std::span<CycleProbe> probes,
+                                       std::span<double> capacity_out,
+                                       std::span<ShiftOutcome> out) const noexcept {
+    if (compartment_->evaluates(j))
+      compartment_->evaluate_batch_after_rest(j, batch, lanes, prepared, probes, capacity_out, out);
+    else
+      phases_->evaluate_batch_after_rest(j, batch, lanes, prepared, probes, capacity_out, out);
+  }
+
   // Closed form: joint j's endurance and decay rate for the eight workers of `batch`. Allocation-free.
   void evaluate_batch(std::size_t j, const WorkerBatch& batch, JointOutcomeLanes& out) const noexcept {
     evaluate_joint_lanes(model_->joints()[j], batch, out);

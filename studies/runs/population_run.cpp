@@ -62,6 +62,20 @@ class PopulationRun {
   }
   ShiftSummary run_phases() { return PhasesTask::assemble(run_, reduce<PhasesTask>()); }
   std::uint64_t meeting_target() { return reduce<PhasesTask>().meeting_target; }
+  // The work–rest search's route, with keeps_outcomes false (studies/runs/rested_cycles_task.hpp).
+  PreparedCycles prepared_cycles() {
+    PreparedCycles out{run_.workers, std::vector<PreparedCycle>(run_.workers * run_.evaluator.joint_count())};
+    (void)reduce_blocks([&](std::uint64_t first, std::uint64_t end, BlockTally& /*tally*/) {
+      RestedCyclesTask::fill(run_, first, end, out);
+    });
+    return out;
+  }
+  std::uint64_t meeting_target_after_rest(const PreparedCycles& prepared) {
+    return reduce_blocks([&](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
+             RestedCyclesTask::count(run_, prepared, first, end, tally);
+           })
+        .meeting_target;
+  }
   // The driver constructed over cohorts·cohort_size workers with keeps_outcomes false.
   CohortRun run_cohorts(std::size_t joint, std::uint64_t cohort_size) {
     CohortRun out;
@@ -112,11 +126,14 @@ class PopulationRun {
 
   template <class Task>
   [[nodiscard]] BlockTally reduce() {
+    return reduce_blocks([this](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
+      Task::accumulate(run_, first, end, tally);
+    });
+  }
+  template <class PerBlock>
+  [[nodiscard]] BlockTally reduce_blocks(const PerBlock& per_block) {
     return engine::reduce_blocks(
-        run_.workers, run_.options, [this] { return make_tally(); },
-        [this](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
-          Task::accumulate(run_, first, end, tally);
-        });
+        run_.workers, run_.options, [this] { return make_tally(); }, per_block);
   }
 
   [[nodiscard]] BlockTally reduce_cohorts(const CohortAggregation& cohorts) {
@@ -227,6 +244,22 @@ std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator
   if (evaluator.form() != OutcomeForm::phases)
     throw std::invalid_argument("count_meeting_target: the evaluator is not of a task of phases");
   return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, false).meeting_target();
+}
+
+PreparedCycles prepared_cycles(const Study& study, const PopulationEvaluator& evaluator,
+                               std::uint64_t workers, const engine::RunOptions& options) {
+  if (evaluator.form() != OutcomeForm::phases)
+    throw std::invalid_argument("prepared_cycles: the evaluator is not of a task of phases");
+  return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, false).prepared_cycles();
+}
+
+std::uint64_t count_meeting_target_after_rest(const Study& rested, const PopulationEvaluator& evaluator,
+                                              const PreparedCycles& prepared,
+                                              const engine::RunOptions& options) {
+  if (evaluator.form() != OutcomeForm::phases)
+    throw std::invalid_argument("count_meeting_target_after_rest: the evaluator is not of a task of phases");
+  return PopulationRun(rested, evaluator, prepared.workers, options, false, kExactValueLimit, false)
+      .meeting_target_after_rest(prepared);
 }
 
 CohortRun run_cohorts(const Study& study, const PopulationEvaluator& evaluator, std::size_t joint,

@@ -41,6 +41,7 @@
 #include "studies/pipeline/static_task_model.hpp"
 #include "studies/runs/outcome_store.hpp"
 #include "studies/runs/population_summary.hpp"
+#include "studies/runs/rested_cycles_task.hpp"
 #include "studies/runs/shift_summary.hpp"
 
 namespace ergopop::studies {
@@ -83,6 +84,16 @@ ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const en
 // work–rest search's tries, studies/runs/work_rest_search.hpp). `evaluator` of OutcomeForm::phases.
 std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator& evaluator,
                                    std::uint64_t workers, const engine::RunOptions& options);
+
+// The work–rest search's route (studies/runs/rested_cycles_task.hpp) by the same driver: every worker's
+// prepared cycle at every joint (`evaluator` of OutcomeForm::phases, the task without added rest), then the
+// count meeting the target of `rested`, that task with a rest appended, from them (its `evaluator` built on
+// the rested PhaseTaskModel; prepared.workers workers): bitwise count_meeting_target(rested, evaluator, ...).
+PreparedCycles prepared_cycles(const Study& study, const PopulationEvaluator& evaluator,
+                               std::uint64_t workers, const engine::RunOptions& options);
+std::uint64_t count_meeting_target_after_rest(const Study& rested, const PopulationEvaluator& evaluator,
+                                              const PreparedCycles& prepared,
+                                              const engine::RunOptions& options);
 
 // validate's cohorts (studies/runs/validation.hpp): `cohorts` cohorts of `cohort_size` consecutive workers,
 // cohort c = workers [c·cohort_size, (c+1)·cohort_size) of the stream, each summarised at joint `joint` as

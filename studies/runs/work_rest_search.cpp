@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
+#include "studies/runs/outcome_store.hpp"
 #include "studies/runs/population_run.hpp"
 
 namespace ergopop::studies {
@@ -45,11 +47,18 @@ WorkRestAnswer search_work_rest(const Study& study, const PhaseTaskEvaluators& t
   const auto share_of = [workers](std::uint64_t meeting) {
     return workers == 0 ? 0.0 : static_cast<double>(meeting) / static_cast<double>(workers);
   };
+  // Every worker's prepared cycle, kept at the first rest tried while they fit beside the run (four doubles
+  // per worker and joint); else each rest is counted over the whole cycle.
+  const bool keeps_cycles = stored_values_fit(workers, 4 * task.population.joint_count(), kExactValueLimit);
+  std::optional<PreparedCycles> prepared;
   const auto share_at = [&](double rest_s) {
     ++answer.runs;
     const Study rested = with_rest_per_cycle(study, rest_s);
     const PhaseTaskEvaluators rested_task(rested, task.model, rest_s);
-    return share_of(count_meeting_target(rested, rested_task.population, workers, options));
+    if (!keeps_cycles)
+      return share_of(count_meeting_target(rested, rested_task.population, workers, options));
+    if (!prepared) prepared = prepared_cycles(study, task.population, workers, options);
+    return share_of(count_meeting_target_after_rest(rested, rested_task.population, *prepared, options));
   };
   ++answer.runs;  // the run without added rest, made by the caller
   const double cycle_s = study.task.cycle_s;

@@ -8,12 +8,19 @@
 //
 // The search reuses the prepared task: each rest it tries extends the study's task model by that rest
 // (PhaseTaskModel's rested constructor: no torque basis is recomputed), it takes the share without added
-// rest from the run run_study has made, and at each rest it evaluates only whether each worker meets the
-// target (count_meeting_target of studies/runs/population_run.hpp: the one driver with no column
-// kept), with nothing stored, selected or summarised. Every worker is evaluated at every rest
-// tried: a worker's own outcome is not monotone in the rest (the shift's end cuts the last cycle at another
-// offset for each rest, in its work or in its rest), so no worker's answer can be carried from one rest to
-// the next without changing the shares the bisection follows.
+// rest from the run run_study has made, and it counts only whether each worker meets the target, with
+// nothing stored, selected or summarised. A rest appended to the cycle changes nothing in the pass over the
+// prepared cycle's steps: one pass keeps every worker's cycle map and critical capacity
+// (studies/runs/rested_cycles_task.hpp, prepared_cycles), and each rest tried is counted from them
+// (count_meeting_target_after_rest): the rest's map, the closed form over the cycles, the pass up to the
+// shift's cut end only when that end falls inside the prepared cycle, and the exact pass of an exhausted
+// cycle (reused from the prepared pass when that cycle starts at full capacity). The counts are bitwise those
+// over the whole cycle. Every worker is counted at every rest tried: a worker's own outcome is not monotone
+// in the rest (the shift's end cuts the last cycle at another offset for each rest, in its work or in its
+// rest, and under a model with recovery less rest before the cut end can leave more capacity at it), so no
+// worker's answer can be carried from one rest to the next without changing the shares the bisection
+// follows. When the kept cycles do not fit (kExactValueLimit), each rest is counted over the whole cycle
+// (count_meeting_target).
 #include <cstdint>
 
 #include "engine/run_options.hpp"

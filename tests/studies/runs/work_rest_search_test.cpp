@@ -134,6 +134,36 @@ TEST(WorkRestSearch, StartingFromTheRunGivesTheSameAnswer) {
                      search_work_rest(study, kWorkers, quiet(2)));
 }
 
+// The search's route (studies/runs/rested_cycles_task.hpp: every worker's prepared cycle kept once, each rest
+// counted from it) against the count over the rested task's whole cycle, to the worker, at rests whose shift
+// end falls at a cycle's start, in the appended rest, in the task's own rest and inside its work: the
+// assembly line (cycle 20 s, 14 s of motion then 6 s of rest, 8 h: 28800 mod (20 + rest) is 0 for 80 s,
+// 27.5 s for 22.5 s, 12.5 s for 23.75 s, 17.0 s for 2.0 s, 0.625 s for 24.375 s), the box lift (3CC and
+// anderson_2007 strengths per step), the drilling shift, and a task of a fixed number of cycles (which ends
+// at a cycle's end whatever the rest).
+TEST(WorkRestSearch, CountFromPreparedCyclesIsTheCountOverWholeCycles) {
+  Study repeated = study_file("studies/drilling_shift.yaml");
+  repeated.task.shift = false;
+  repeated.task.cycle_repeat = 40;
+  repeated.task.duration_s = repeated.task.cycle_s * 40.0;
+  for (const Study& study : {study_file("studies/assembly_line.yaml"), box_lift_with_target(),
+                             study_file("studies/drilling_shift.yaml"), repeated}) {
+    const PhaseTaskEvaluators prepared(study);
+    const PreparedCycles cycles = prepared_cycles(study, prepared.population, kWorkers, quiet(2));
+    // Rests at which some but not all workers meet the target (a count of 0 or all is no test).
+    int informative = 0;
+    for (double rest_s : {80.0, 22.5, 23.75, 2.0, 24.375, 0.7, 13.0, 40.0, 160.0}) {
+      const Study rested = with_rest_per_cycle(study, rest_s);
+      const PhaseTaskEvaluators extended(rested, prepared.model, rest_s);
+      const std::uint64_t whole = count_meeting_target(rested, extended.population, kWorkers, quiet(1));
+      EXPECT_EQ(count_meeting_target_after_rest(rested, extended.population, cycles, quiet(2)), whole)
+          << study.name << " rest " << rest_s;
+      informative += whole > 0 && whole < kWorkers ? 1 : 0;
+    }
+    EXPECT_GE(informative, 3) << study.name;
+  }
+}
+
 // The prepared model with a rest appended is the model of the rebuilt study: bitwise the same summary.
 TEST(WorkRestSearch, RestedTaskModelIsTheRebuiltOne) {
   for (const Study& study : {study_file("studies/assembly_line.yaml"), box_lift_with_target()}) {
