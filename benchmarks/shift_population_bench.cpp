@@ -91,6 +91,38 @@ void BM_AssemblyMotionPopulationThreeCompartment(benchmark::State& state) {
   run_assembly(state, "three_compartment_r", "three_compartment");
 }
 
+// The built-in assembly_line (studies/assembly_line.yaml: 14 s of motion and 6 s of rest per 20 s cycle over
+// 8 h, the work–rest target 90 % of the workers at 70 % of their strength) end to end through run_study: one
+// population run (the study without its target) against the run with the work–rest answer
+// (studies/runs/work_rest_search.hpp), so that their ratio is the search's cost in population runs.
+void run_assembly_line(benchmark::State& state, bool with_target) {
+  ergopop::studies::Study study = ergopop::studies::resolve_study("assembly_line");
+  if (!with_target) study.task.work_rest_target.reset();
+  study.workers = static_cast<std::uint64_t>(state.range(0));
+  const ergopop::engine::RunOptions options = ergopop::benchmarks::quiet_options(state.range(1));
+  for (auto _ : state) {
+    ergopop::studies::RunResult result = ergopop::studies::run_study(study, options);
+    benchmark::DoNotOptimize(result);
+  }
+  ergopop::benchmarks::set_worker_counters(state, study.workers);
+}
+
+void BM_AssemblyLineOneRun(benchmark::State& state) { run_assembly_line(state, false); }
+void BM_AssemblyLineWorkRestAnswer(benchmark::State& state) { run_assembly_line(state, true); }
+
+BENCHMARK(BM_AssemblyLineOneRun)
+    ->ArgNames({"workers", "threads"})
+    ->Args({100'000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_AssemblyLineWorkRestAnswer)
+    ->ArgNames({"workers", "threads"})
+    ->Args({100'000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
 BENCHMARK(BM_AssemblyMotionPopulation)
     ->ArgNames({"workers", "threads"})
     ->Args({100'000, 1})
