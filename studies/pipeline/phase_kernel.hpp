@@ -59,7 +59,8 @@ template <std::size_t L>
   return {{{body[0]}, {body[1]}, {body[2]}, {body[3]}, {body[4]}, {body[5]}}};
 }
 
-// What the work–rest search keeps per worker and joint of the prepared task (PhaseKernel::cycle_batch): the
+// What the work–rest search keeps per worker and joint of the prepared task (PhaseKernel::evaluate_batch's
+// prepared_out): the
 // cycle's map and critical capacity (critical NaN: no strength) and, when a cycle started at capacity 1
 // exhausts (critical ≥ 1), the exact pass's offset of exhaustion in it over the whole cycle (∞: none found;
 // NaN when not evaluated). A rest appended after the cycle changes neither.
@@ -85,21 +86,18 @@ class PhaseKernel : public CycleReporting {
   // each. probes: kWorkerBatch × probe_count(), capacity_out kWorkerBatch × time_count() (lane-major), out
   // kWorkerBatch. Allocation-free. `capable_per_step` (size PhaseTaskModel::step_count(), or empty for
   // none): adds, per loaded step, how many of the `lanes` workers are capable of it (f < 1: strength above
-  // the torque, as 3DSSPP's percent capable, studies/runs/percent_capable.hpp).
+  // the torque, as 3DSSPP's percent capable, studies/runs/percent_capable.hpp). `prepared_out` (size
+  // `lanes`, or empty for none): each lane's PreparedCycle, for the work–rest search
+  // (studies/runs/work_rest_search.hpp).
   void evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                       std::span<CycleProbe> probes, std::span<double> capacity_out,
-                      std::span<ShiftOutcome> out,
-                      std::span<std::uint64_t> capable_per_step = {}) const noexcept;
+                      std::span<ShiftOutcome> out, std::span<std::uint64_t> capable_per_step = {},
+                      std::span<PreparedCycle> prepared_out = {}) const noexcept;
 
-  // The work–rest search's route (studies/runs/work_rest_search.hpp), in two parts. First, on the prepared
-  // task's kernel: per lane of `batch` (the first `lanes`), the cycle's map and critical capacity bitwise as
-  // evaluate_batch's pass makes them (critical NaN for a lane without strength); probes: scratch as
-  // evaluate_batch's. Allocation-free.
-  void cycle_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes, std::span<CycleProbe> probes,
-                   std::span<PreparedCycle> cycle_out) const noexcept;
-  // Then, on the kernel of that task with one rest appended to its cycle (PhaseTaskModel's rested
-  // constructor: the model's last step is that rest): the eight workers of `batch` (the first `lanes`),
-  // whose prepared cycles are `prepared` (cycle_batch above), bitwise as evaluate_batch gives their outcomes
+  // The work–rest search's route: on the kernel of a task with one rest appended to its cycle
+  // (PhaseTaskModel's rested constructor: the model's last step is that rest), the eight workers of `batch`
+  // (the first `lanes`), whose cycles in the task without that rest are `prepared` (evaluate_batch's
+  // prepared_out there), bitwise as evaluate_batch gives their outcomes
   // and their capacities at the last reporting time (capacity_out's last entry per lane; the others are left
   // as they were). The appended rest's map and probes follow from the prepared cycle as in cycle_pass's
   // rest segment (a rest moves no critical capacity); when the shift's cut end or the last reporting time
@@ -190,7 +188,8 @@ class PhaseKernel : public CycleReporting {
   template <class Lanes>
   void evaluate_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes, const Lanes& strength,
                       std::span<CycleProbe> probes, std::span<double> capacity_out,
-                      std::span<ShiftOutcome> out, std::span<std::uint64_t> capable_per_step) const noexcept;
+                      std::span<ShiftOutcome> out, std::span<std::uint64_t> capable_per_step,
+                      std::span<PreparedCycle> prepared_out) const noexcept;
 };
 
 namespace detail {
@@ -398,11 +397,11 @@ ShiftOutcome PhaseKernel<Law>::evaluate(std::size_t j, const WorkerDraws& worker
 template <class Law>
 void PhaseKernel<Law>::evaluate_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                                       std::span<CycleProbe> probes, std::span<double> capacity_out,
-                                      std::span<ShiftOutcome> out,
-                                      std::span<std::uint64_t> capable_per_step) const noexcept {
+                                      std::span<ShiftOutcome> out, std::span<std::uint64_t> capable_per_step,
+                                      std::span<PreparedCycle> prepared_out) const noexcept {
   with_strength_lanes(
       model_->step_strength(j), model_->strengths().joints()[j], batch, [&](const auto& strength) {
-        evaluate_lanes(j, batch, lanes, strength, probes, capacity_out, out, capable_per_step);
+        evaluate_lanes(j, batch, lanes, strength, probes, capacity_out, out, capable_per_step, prepared_out);
       });
 }
 
@@ -435,13 +434,29 @@ template <class Lanes>
 void PhaseKernel<Law>::evaluate_lanes(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                                       const Lanes& strength, std::span<CycleProbe> probes,
                                       std::span<double> capacity_out, std::span<ShiftOutcome> out,
-                                      std::span<std::uint64_t> capable_per_step) const noexcept {
+                                      std::span<std::uint64_t> capable_per_step,
+                                      std::span<PreparedCycle> prepared_out) const noexcept {
   const std::size_t probe_count = probe_offset_s_.size();
   const std::size_t time_count = time_cycle_.size();
   LaneBodies<kWorkerBatch> body{};
   std::array<Worker, kWorkerBatch> worker;
   std::array<CycleProbe, kWorkerBatch> cycle;
   lane_cycles(j, batch, lanes, strength, probes, body, worker, cycle, capable_per_step);
+  // What a rest appended after the cycle leaves unchanged (PreparedCycle), the exact pass from a full
+  // capacity over the whole cycle where a cycle so started exhausts.
+  for (std::size_t l = 0; l < prepared_out.size(); ++l) {
+    PreparedCycle& kept = prepared_out[l];
+    kept = PreparedCycle{};
+    if (!strength.has_strength(l)) {
+      kept.cycle.critical = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    kept.cycle = cycle[l];
+    if (cycle[l].critical >= 1.0)
+      kept.exhaustion_from_full_s =
+          exhaustion_in_cycle(j, detail::lane_body(body, l), strength.lane(l), worker[l], 1.0,
+                              std::numeric_limits<double>::infinity());
+  }
   for (std::size_t l = 0; l < lanes; ++l) {
     const std::span<double> lane_capacity = capacity_out.subspan(l * time_count, time_count);
     out[l] = strength.has_strength(l)
@@ -449,32 +464,6 @@ void PhaseKernel<Law>::evaluate_lanes(std::size_t j, const WorkerBatch& batch, s
                           probes.subspan(l * probe_count, probe_count), lane_capacity)
                  : no_strength(lane_capacity);
   }
-}
-
-template <class Law>
-void PhaseKernel<Law>::cycle_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
-                                   std::span<CycleProbe> probes,
-                                   std::span<PreparedCycle> cycle_out) const noexcept {
-  with_strength_lanes(model_->step_strength(j), model_->strengths().joints()[j], batch,
-                      [&](const auto& strength) {
-                        LaneBodies<kWorkerBatch> body{};
-                        std::array<Worker, kWorkerBatch> worker;
-                        std::array<CycleProbe, kWorkerBatch> cycle;
-                        lane_cycles(j, batch, lanes, strength, probes, body, worker, cycle, {});
-                        for (std::size_t l = 0; l < lanes; ++l) {
-                          PreparedCycle& out = cycle_out[l];
-                          out = PreparedCycle{};
-                          if (!strength.has_strength(l)) {
-                            out.cycle.critical = std::numeric_limits<double>::quiet_NaN();
-                            continue;
-                          }
-                          out.cycle = cycle[l];
-                          if (cycle[l].critical >= 1.0)
-                            out.exhaustion_from_full_s =
-                                exhaustion_in_cycle(j, detail::lane_body(body, l), strength.lane(l),
-                                                    worker[l], 1.0, std::numeric_limits<double>::infinity());
-                        }
-                      });
 }
 
 template <class Law>

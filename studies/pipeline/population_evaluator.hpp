@@ -70,23 +70,17 @@ class PopulationEvaluator {
   // PhaseCompartmentFatigueEvaluator::evaluate_batch, by joint j's fatigue model). Allocation-free.
   void evaluate_shift_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                             std::span<CycleProbe> probes, std::span<double> capacity_out,
-                            std::span<ShiftOutcome> out,
-                            std::span<std::uint64_t> capable_per_step = {}) const noexcept {
+                            std::span<ShiftOutcome> out, std::span<std::uint64_t> capable_per_step = {},
+                            std::span<PreparedCycle> prepared_out = {}) const noexcept {
     if (compartment_->evaluates(j))
-      compartment_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step);
+      compartment_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step,
+                                   prepared_out);
     else
-      phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step);
+      phases_->evaluate_batch(j, batch, lanes, probes, capacity_out, out, capable_per_step, prepared_out);
   }
 
-  // Phases, the work–rest search's route (PhaseKernel::cycle_batch and evaluate_batch_after_rest), by joint
-  // j's fatigue model. Allocation-free.
-  void shift_cycle_batch(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
-                         std::span<CycleProbe> probes, std::span<PreparedCycle> cycle_out) const noexcept {
-    if (compartment_->evaluates(j))
-      compartment_->cycle_batch(j, batch, lanes, probes, cycle_out);
-    else
-      phases_->cycle_batch(j, batch, lanes, probes, cycle_out);
-  }
+  // Phases, the work–rest search's route (PhaseKernel::evaluate_batch_after_rest), by joint j's fatigue
+  // model. Allocation-free.
   void evaluate_shift_batch_after_rest(std::size_t j, const WorkerBatch& batch, std::size_t lanes,
                                        std::span<const PreparedCycle> prepared, std::span<CycleProbe> probes,
                                        std::span<double> capacity_out,

@@ -60,7 +60,9 @@ void PhasesTask::accumulate(PopulationRunContext& run, std::uint64_t first, std:
     for (std::size_t j = 0; j < run.evaluator.joint_count(); ++j) {
       run.evaluator.evaluate_shift_batch(
           j, batch, lanes, probes, capacity, outcomes,
-          run.keeps_outcomes ? std::span<std::uint64_t>(tally.capable[j]) : std::span<std::uint64_t>());
+          run.keeps_outcomes ? std::span<std::uint64_t>(tally.capable[j]) : std::span<std::uint64_t>(),
+          run.prepared_out.empty() ? std::span<PreparedCycle>()
+                                   : run.prepared_out.subspan(j * run.workers + batch_first, lanes));
       JointTally& t = tally.joints[j];
       for (std::size_t l = 0; l < lanes; ++l) {
         const ShiftOutcome& out = outcomes[l];

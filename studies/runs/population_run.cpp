@@ -49,10 +49,15 @@ class PopulationRun {
   // `keeps_outcomes` false: only meeting_target is wanted (a task of phases; nothing stored nor summarised).
   PopulationRun(const Study& study, const PopulationEvaluator& evaluator, std::uint64_t workers,
                 const engine::RunOptions& options, bool figure_histograms, std::uint64_t exact_value_limit,
-                bool keeps_outcomes = true)
+                bool keeps_outcomes = true, PreparedCycles* prepared = nullptr)
       : run_(make_context(study, evaluator, workers, options, figure_histograms, exact_value_limit,
                           keeps_outcomes)) {
     if (run_.exact) run_.store = OutcomeStore(workers, evaluator.joint_count(), run_.columns.size());
+    if (prepared != nullptr) {
+      prepared->workers = workers;
+      prepared->cycles.assign(workers * evaluator.joint_count(), PreparedCycle{});
+      run_.prepared_out = prepared->cycles;
+    }
   }
 
   PopulationSummary run_held() {
@@ -62,14 +67,7 @@ class PopulationRun {
   }
   ShiftSummary run_phases() { return PhasesTask::assemble(run_, reduce<PhasesTask>()); }
   std::uint64_t meeting_target() { return reduce<PhasesTask>().meeting_target; }
-  // The work–rest search's route, with keeps_outcomes false (studies/runs/rested_cycles_task.hpp).
-  PreparedCycles prepared_cycles() {
-    PreparedCycles out{run_.workers, std::vector<PreparedCycle>(run_.workers * run_.evaluator.joint_count())};
-    (void)reduce_blocks([&](std::uint64_t first, std::uint64_t end, BlockTally& /*tally*/) {
-      RestedCyclesTask::fill(run_, first, end, out);
-    });
-    return out;
-  }
+  // The work–rest search's counts (studies/runs/rested_cycles_task.hpp), with keeps_outcomes false.
   std::uint64_t meeting_target_after_rest(const PreparedCycles& prepared) {
     return reduce_blocks([&](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
              RestedCyclesTask::count(run_, prepared, first, end, tally);
@@ -113,6 +111,7 @@ class PopulationRun {
         .figure_histograms = figure_histograms,
         .columns = std::move(columns),
         .store = OutcomeStore(),
+        .prepared_out = {},
     };
   }
 
@@ -234,6 +233,15 @@ ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator&
   return PopulationRun(study, evaluator, workers, options, false, exact_value_limit).run_phases();
 }
 
+ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator& evaluator,
+                                  std::uint64_t workers, const engine::RunOptions& options,
+                                  PreparedCycles& prepared) {
+  if (evaluator.form() != OutcomeForm::phases)
+    throw std::invalid_argument("run_shift_population: the evaluator is not of a task of phases");
+  return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, true, &prepared)
+      .run_phases();
+}
+
 ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options) {
   const PhaseTaskEvaluators task(study);
   return run_shift_population(study, task.population, workers, options);
@@ -246,11 +254,13 @@ std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator
   return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, false).meeting_target();
 }
 
-PreparedCycles prepared_cycles(const Study& study, const PopulationEvaluator& evaluator,
-                               std::uint64_t workers, const engine::RunOptions& options) {
+std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator& evaluator,
+                                   std::uint64_t workers, const engine::RunOptions& options,
+                                   PreparedCycles& prepared) {
   if (evaluator.form() != OutcomeForm::phases)
-    throw std::invalid_argument("prepared_cycles: the evaluator is not of a task of phases");
-  return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, false).prepared_cycles();
+    throw std::invalid_argument("count_meeting_target: the evaluator is not of a task of phases");
+  return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, false, &prepared)
+      .meeting_target();
 }
 
 std::uint64_t count_meeting_target_after_rest(const Study& rested, const PopulationEvaluator& evaluator,

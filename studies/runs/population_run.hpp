@@ -85,12 +85,17 @@ ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const en
 std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator& evaluator,
                                    std::uint64_t workers, const engine::RunOptions& options);
 
-// The work–rest search's route (studies/runs/rested_cycles_task.hpp) by the same driver: every worker's
-// prepared cycle at every joint (`evaluator` of OutcomeForm::phases, the task without added rest), then the
-// count meeting the target of `rested`, that task with a rest appended, from them (its `evaluator` built on
-// the rested PhaseTaskModel; prepared.workers workers): bitwise count_meeting_target(rested, evaluator, ...).
-PreparedCycles prepared_cycles(const Study& study, const PopulationEvaluator& evaluator,
-                               std::uint64_t workers, const engine::RunOptions& options);
+// The work–rest search's route (studies/runs/rested_cycles_task.hpp) by the same driver. run_shift_population
+// and count_meeting_target keeping every worker's prepared cycle at every joint into `prepared` (sized here;
+// a rest appended after the cycle changes neither); then the count meeting the target of `rested`, that
+// task with a rest appended, from them (its `evaluator` built on the rested PhaseTaskModel;
+// prepared.workers workers): bitwise count_meeting_target(rested, evaluator, ...).
+ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator& evaluator,
+                                  std::uint64_t workers, const engine::RunOptions& options,
+                                  PreparedCycles& prepared);
+std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator& evaluator,
+                                   std::uint64_t workers, const engine::RunOptions& options,
+                                   PreparedCycles& prepared);
 std::uint64_t count_meeting_target_after_rest(const Study& rested, const PopulationEvaluator& evaluator,
                                               const PreparedCycles& prepared,
                                               const engine::RunOptions& options);

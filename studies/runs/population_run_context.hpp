@@ -6,6 +6,7 @@
 // block's task: everything but the store is fixed once the run starts, and each worker's columns are written
 // at its own index only.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct PopulationRunContext {
   const bool figure_histograms;
   const std::vector<ColumnSketch> columns;
   OutcomeStore store;  // in exact mode
+  // A task of phases: each worker's PreparedCycle at each joint (joint-major, workers × joints) for the
+  // work–rest search, or empty for none.
+  std::span<PreparedCycle> prepared_out;
 
   [[nodiscard]] std::string quantile_method() const {
     return exact ? "exact (Hyndman-Fan type 7)" : "streaming sketch (engine/quantile_sketch.hpp)";

@@ -8,22 +8,6 @@
 
 namespace ergopop::studies {
 
-void RestedCyclesTask::fill(const PopulationRunContext& run, std::uint64_t first, std::uint64_t end,
-                            PreparedCycles& out) {
-  std::vector<CycleProbe> probes(kWorkerBatch * run.phases->probe_count());
-  std::array<PreparedCycle, kWorkerBatch> cycles;
-  WorkerBatch batch;
-  for (std::uint64_t batch_first = first; batch_first < end; batch_first += kWorkerBatch) {
-    run.sampler.draw_batch(batch_first, batch);
-    const std::size_t lanes = std::min<std::uint64_t>(end - batch_first, kWorkerBatch);
-    for (std::size_t j = 0; j < run.evaluator.joint_count(); ++j) {
-      run.evaluator.shift_cycle_batch(j, batch, lanes, probes, cycles);
-      std::copy_n(cycles.begin(), lanes,
-                  out.cycles.begin() + static_cast<std::ptrdiff_t>(j * out.workers + batch_first));
-    }
-  }
-}
-
 // As PhasesTask::accumulate decides a worker's meeting the target: not exhausted within the task and at
 // least the target's fraction of the strength at the last reporting time, at every joint.
 void RestedCyclesTask::count(const PopulationRunContext& run, const PreparedCycles& prepared,

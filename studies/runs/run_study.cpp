@@ -17,10 +17,19 @@ RunResult run_study(const Study& study, const engine::RunOptions& options, bool 
     result.study = study;
     const PhaseTaskEvaluators task(study);
     result.strength_provenance = task.model.strengths().strength_provenance();
+    // The work–rest search starts from this run: its task, the share meeting the target without rest and,
+    // when they fit, every worker's prepared cycle.
+    if (study.task.work_rest_target && keeps_prepared_cycles(study.workers, task.population.joint_count())) {
+      PreparedCycles prepared;
+      result.shift = run_shift_population(study, task.population, study.workers, options, prepared);
+      result.work_rest =
+          search_work_rest(study, task, study.workers, result.shift->meeting_target, &prepared, options);
+      return result;
+    }
     result.shift = run_shift_population(study, task.population, study.workers, options);
-    // The work–rest search starts from this run: its task and the share meeting the target without rest.
     if (study.task.work_rest_target)
-      result.work_rest = search_work_rest(study, task, study.workers, result.shift->meeting_target, options);
+      result.work_rest =
+          search_work_rest(study, task, study.workers, result.shift->meeting_target, nullptr, options);
     return result;
   }
   const StaticTaskModel model(study);

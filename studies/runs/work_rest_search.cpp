@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 
 #include "studies/runs/outcome_store.hpp"
@@ -16,6 +15,8 @@ namespace {
 constexpr double kMaxRestCycles = 8.0;
 constexpr double kMinTolerance_s = 0.1;
 constexpr double kRelativeTolerance = 0.005;
+// A PreparedCycle's doubles (studies/pipeline/phase_kernel.hpp).
+constexpr std::uint64_t kPreparedCycleValues = sizeof(PreparedCycle) / sizeof(double);
 
 }  // namespace
 
@@ -37,8 +38,13 @@ Study with_rest_per_cycle(const Study& study, double rest_s) {
   return out;
 }
 
+bool keeps_prepared_cycles(std::uint64_t workers, std::size_t joints) {
+  return stored_values_fit(workers, kPreparedCycleValues * joints, kExactValueLimit);
+}
+
 WorkRestAnswer search_work_rest(const Study& study, const PhaseTaskEvaluators& task, std::uint64_t workers,
-                                std::uint64_t meeting_without_rest, const engine::RunOptions& options) {
+                                std::uint64_t meeting_without_rest, const PreparedCycles* prepared,
+                                const engine::RunOptions& options) {
   if (!study.task.work_rest_target) throw std::invalid_argument("search_work_rest: the study has no target");
   const WorkRestTarget& target = *study.task.work_rest_target;
   WorkRestAnswer answer;
@@ -47,17 +53,13 @@ WorkRestAnswer search_work_rest(const Study& study, const PhaseTaskEvaluators& t
   const auto share_of = [workers](std::uint64_t meeting) {
     return workers == 0 ? 0.0 : static_cast<double>(meeting) / static_cast<double>(workers);
   };
-  // Every worker's prepared cycle, kept at the first rest tried while they fit beside the run (four doubles
-  // per worker and joint); else each rest is counted over the whole cycle.
-  const bool keeps_cycles = stored_values_fit(workers, 4 * task.population.joint_count(), kExactValueLimit);
-  std::optional<PreparedCycles> prepared;
+  // Each rest from the prepared cycles the run without added rest kept, else over the whole cycle.
   const auto share_at = [&](double rest_s) {
     ++answer.runs;
     const Study rested = with_rest_per_cycle(study, rest_s);
     const PhaseTaskEvaluators rested_task(rested, task.model, rest_s);
-    if (!keeps_cycles)
+    if (prepared == nullptr)
       return share_of(count_meeting_target(rested, rested_task.population, workers, options));
-    if (!prepared) prepared = prepared_cycles(study, task.population, workers, options);
     return share_of(count_meeting_target_after_rest(rested, rested_task.population, *prepared, options));
   };
   ++answer.runs;  // the run without added rest, made by the caller
@@ -102,8 +104,12 @@ WorkRestAnswer search_work_rest(const Study& study, std::uint64_t workers,
                                 const engine::RunOptions& options) {
   if (!study.task.work_rest_target) throw std::invalid_argument("search_work_rest: the study has no target");
   const PhaseTaskEvaluators task(study);
-  return search_work_rest(study, task, workers,
-                          count_meeting_target(study, task.population, workers, options), options);
+  if (!keeps_prepared_cycles(workers, task.population.joint_count()))
+    return search_work_rest(study, task, workers,
+                            count_meeting_target(study, task.population, workers, options), nullptr, options);
+  PreparedCycles prepared;
+  const std::uint64_t meeting = count_meeting_target(study, task.population, workers, options, prepared);
+  return search_work_rest(study, task, workers, meeting, &prepared, options);
 }
 
 }  // namespace ergopop::studies

@@ -129,9 +129,11 @@ TEST(WorkRestSearch, NoRestNeededAndNoRestEnoughAsTheBisection) {
 TEST(WorkRestSearch, StartingFromTheRunGivesTheSameAnswer) {
   const Study study = study_file("studies/assembly_line.yaml");
   const PhaseTaskEvaluators task(study);
-  const ShiftSummary s = run_shift_population(study, task.population, kWorkers, quiet(2));
-  expect_same_answer(search_work_rest(study, task, kWorkers, s.meeting_target, quiet(1)),
-                     search_work_rest(study, kWorkers, quiet(2)));
+  PreparedCycles cycles;
+  const ShiftSummary s = run_shift_population(study, task.population, kWorkers, quiet(2), cycles);
+  const WorkRestAnswer alone = search_work_rest(study, kWorkers, quiet(2));
+  expect_same_answer(search_work_rest(study, task, kWorkers, s.meeting_target, &cycles, quiet(1)), alone);
+  expect_same_answer(search_work_rest(study, task, kWorkers, s.meeting_target, nullptr, quiet(1)), alone);
 }
 
 // The search's route (studies/runs/rested_cycles_task.hpp: every worker's prepared cycle kept once, each rest
@@ -149,7 +151,8 @@ TEST(WorkRestSearch, CountFromPreparedCyclesIsTheCountOverWholeCycles) {
   for (const Study& study : {study_file("studies/assembly_line.yaml"), box_lift_with_target(),
                              study_file("studies/drilling_shift.yaml"), repeated}) {
     const PhaseTaskEvaluators prepared(study);
-    const PreparedCycles cycles = prepared_cycles(study, prepared.population, kWorkers, quiet(2));
+    PreparedCycles cycles;
+    count_meeting_target(study, prepared.population, kWorkers, quiet(2), cycles);
     // Rests at which some but not all workers meet the target (a count of 0 or all is no test).
     int informative = 0;
     for (double rest_s : {80.0, 22.5, 23.75, 2.0, 24.375, 0.7, 13.0, 40.0, 160.0}) {
