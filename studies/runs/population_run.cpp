@@ -49,10 +49,15 @@ class PopulationRun {
   // `keeps_outcomes` false: only meeting_target is wanted (a task of phases; nothing stored nor summarised).
   PopulationRun(const Study& study, const PopulationEvaluator& evaluator, std::uint64_t workers,
                 const engine::RunOptions& options, bool figure_histograms, std::uint64_t exact_value_limit,
-                bool keeps_outcomes = true)
+                bool keeps_outcomes = true, PreparedCycles* prepared = nullptr)
       : run_(make_context(study, evaluator, workers, options, figure_histograms, exact_value_limit,
                           keeps_outcomes)) {
     if (run_.exact) run_.store = OutcomeStore(workers, evaluator.joint_count(), run_.columns.size());
+    if (prepared != nullptr) {
+      prepared->workers = workers;
+      prepared->cycles.assign(workers * evaluator.joint_count(), PreparedCycle{});
+      run_.prepared_out = prepared->cycles;
+    }
   }
 
   PopulationSummary run_held() {
@@ -62,6 +67,13 @@ class PopulationRun {
   }
   ShiftSummary run_phases() { return PhasesTask::assemble(run_, reduce<PhasesTask>()); }
   std::uint64_t meeting_target() { return reduce<PhasesTask>().meeting_target; }
+  // The work–rest search's counts (studies/runs/rested_cycles_task.hpp), with keeps_outcomes false.
+  std::uint64_t meeting_target_after_rest(const PreparedCycles& prepared) {
+    return reduce_blocks([&](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
+             RestedCyclesTask::count(run_, prepared, first, end, tally);
+           })
+        .meeting_target;
+  }
   // The driver constructed over cohorts·cohort_size workers with keeps_outcomes false.
   CohortRun run_cohorts(std::size_t joint, std::uint64_t cohort_size) {
     CohortRun out;
@@ -99,6 +111,7 @@ class PopulationRun {
         .figure_histograms = figure_histograms,
         .columns = std::move(columns),
         .store = OutcomeStore(),
+        .prepared_out = {},
     };
   }
 
@@ -112,11 +125,14 @@ class PopulationRun {
 
   template <class Task>
   [[nodiscard]] BlockTally reduce() {
+    return reduce_blocks([this](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
+      Task::accumulate(run_, first, end, tally);
+    });
+  }
+  template <class PerBlock>
+  [[nodiscard]] BlockTally reduce_blocks(const PerBlock& per_block) {
     return engine::reduce_blocks(
-        run_.workers, run_.options, [this] { return make_tally(); },
-        [this](std::uint64_t first, std::uint64_t end, BlockTally& tally) {
-          Task::accumulate(run_, first, end, tally);
-        });
+        run_.workers, run_.options, [this] { return make_tally(); }, per_block);
   }
 
   [[nodiscard]] BlockTally reduce_cohorts(const CohortAggregation& cohorts) {
@@ -220,6 +236,15 @@ ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator&
   return PopulationRun(study, evaluator, workers, options, false, exact_value_limit).run_phases();
 }
 
+ShiftSummary run_shift_population(const Study& study, const PopulationEvaluator& evaluator,
+                                  std::uint64_t workers, const engine::RunOptions& options,
+                                  PreparedCycles& prepared) {
+  if (evaluator.form() != OutcomeForm::phases)
+    throw std::invalid_argument("run_shift_population: the evaluator is not of a task of phases");
+  return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, true, &prepared)
+      .run_phases();
+}
+
 ShiftSummary run_shift_study(const Study& study, std::uint64_t workers, const engine::RunOptions& options) {
   const PhaseTaskEvaluators task(study);
   return run_shift_population(study, task.population, workers, options);
@@ -230,6 +255,24 @@ std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator
   if (evaluator.form() != OutcomeForm::phases)
     throw std::invalid_argument("count_meeting_target: the evaluator is not of a task of phases");
   return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, false).meeting_target();
+}
+
+std::uint64_t count_meeting_target(const Study& study, const PopulationEvaluator& evaluator,
+                                   std::uint64_t workers, const engine::RunOptions& options,
+                                   PreparedCycles& prepared) {
+  if (evaluator.form() != OutcomeForm::phases)
+    throw std::invalid_argument("count_meeting_target: the evaluator is not of a task of phases");
+  return PopulationRun(study, evaluator, workers, options, false, kExactValueLimit, false, &prepared)
+      .meeting_target();
+}
+
+std::uint64_t count_meeting_target_after_rest(const Study& rested, const PopulationEvaluator& evaluator,
+                                              const PreparedCycles& prepared,
+                                              const engine::RunOptions& options) {
+  if (evaluator.form() != OutcomeForm::phases)
+    throw std::invalid_argument("count_meeting_target_after_rest: the evaluator is not of a task of phases");
+  return PopulationRun(rested, evaluator, prepared.workers, options, false, kExactValueLimit, false)
+      .meeting_target_after_rest(prepared);
 }
 
 CohortRun run_cohorts(const Study& study, const PopulationEvaluator& evaluator, std::size_t joint,
