@@ -21,7 +21,8 @@
 // slot indexed by the worker); the accumulator they are handed is theirs alone.
 // Requirements: Accumulator = the type make() returns, movable, with `void merge(const Accumulator&)`
 // that treats a freshly made accumulator as the identity. Exceptions thrown by the caller's
-// functions cancel the run and propagate to the caller.
+// functions cancel the run and propagate to the caller; so does RunCancelled when options.cancel reads
+// true before a block starts (a block already started runs to its end).
 //
 // for_each_index runs independent pieces of work that are not a reduction over workers (a column's
 // selection, a histogram chunk, a table node): each index's result goes to its own slot, so it too is the
@@ -68,6 +69,7 @@ std::invoke_result_t<MakeAccumulator&> reduce_blocks(std::uint64_t worker_count,
         tbb::blocked_range<std::uint64_t>(wave_begin, wave_end, 1),
         [&](const tbb::blocked_range<std::uint64_t>& range) {
           for (std::uint64_t block = range.begin(); block != range.end(); ++block) {
+            throw_if_cancelled(options);
             std::optional<Accumulator>& slot = slots[block - wave_begin];
             slot.emplace(make());
             const std::uint64_t first = block * block_size;

@@ -175,6 +175,37 @@ TEST(ReduceWorkers, RejectsBadOptionsAndPropagatesErrors) {
                std::runtime_error);
 }
 
+// A cancel flag set by the fourth block stops the run before the blocks after the ones started: with one
+// thread and one block per task, blocks 0-3 run and block 4 is never entered; a flag already set runs none.
+TEST(ReduceWorkers, ACancelFlagStopsTheRunBetweenBlocks) {
+  std::atomic<bool> cancel{false};
+  RunOptions options;
+  options.show_progress = false;
+  options.threads = 1;
+  options.block_size = 10;
+  options.cancel = &cancel;
+  std::atomic<std::uint64_t> blocks_run{0};
+  EXPECT_THROW(reduce_blocks(
+                   1000, options, [] { return Sum{}; },
+                   [&](std::uint64_t first, std::uint64_t, Sum&) {
+                     ++blocks_run;
+                     if (first == 30) cancel = true;
+                   }),
+               RunCancelled);
+  EXPECT_EQ(blocks_run.load(), 4U);
+  blocks_run = 0;
+  EXPECT_THROW(
+      reduce_blocks(
+          1000, options, [] { return Sum{}; }, [&](std::uint64_t, std::uint64_t, Sum&) { ++blocks_run; }),
+      RunCancelled);
+  EXPECT_EQ(blocks_run.load(), 0U);
+  cancel = false;
+  EXPECT_EQ(reduce_workers(
+                100, options, [] { return Sum{}; }, [](std::uint64_t, Sum& s) { s.total += 1.0; })
+                .total,
+            100.0);
+}
+
 // Each slot written once with its own index's value (the sum of the indices is the hand count n(n − 1)/2).
 TEST(ForEachIndex, CallsEveryIndexOnce) {
   constexpr std::size_t kCount = 100'000;
