@@ -15,6 +15,7 @@ option(ERGOPOP_SANITIZE "Instrument with AddressSanitizer and UndefinedBehaviorS
 
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)
+include(cmake/python.cmake)
 include(cmake/warnings.cmake)
 include(cmake/fuzzing.cmake)
 include(cmake/layers.cmake)
@@ -55,6 +56,9 @@ ergopop_embed_studies(ergopop_studies_input drilling drilling_mixed_workforce dr
                       box_lift_standing)
 
 add_subdirectory(app)
+if(ERGOPOP_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/man_page.cmake)
 include(cmake/install.cmake)
 include(cmake/packaging.cmake)

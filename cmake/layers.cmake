@@ -17,6 +17,13 @@ function(ergopop_add_layer name folder)
     target_include_directories(${target} PUBLIC ${ergopop_layer_include_dirs})
     # The warnings are the project's own build settings: an installed library does not carry them.
     target_link_libraries(${target} PUBLIC ${ARGN} PRIVATE $<BUILD_INTERFACE:ergopop_warnings>)
+    # Linked into the Python module too (cmake/python.cmake): position-independent code, and
+    # -fno-semantic-interposition so that it inlines as the default position-independent executable code
+    # does (no symbol of the layers is ever interposed).
+    if(ERGOPOP_PYTHON)
+      set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+      target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+    endif()
   else()
     add_library(${target} INTERFACE)
     target_include_directories(${target} INTERFACE ${ergopop_layer_include_dirs})

@@ -6,7 +6,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-mapfile -t files < <(find app benchmarks distributions engine examples fuzz models motion reports studies tests \
+mapfile -t files < <(find app benchmarks distributions engine examples fuzz models motion python reports studies tests \
   -type f \( -name '*.cpp' -o -name '*.hpp' \) -not -path '*/build/*' | sort)
 clang-format --dry-run -Werror "${files[@]}"
 echo "check_format: ${#files[@]} files formatted"

@@ -29,6 +29,9 @@ declare -A allowed=(
   [app]="reports studies/runs studies/pipeline studies/input motion models engine distributions"
 )
 layers=(distributions models engine motion studies/input studies/pipeline studies/runs reports app)
+# python/ (the Python module's bindings) stands beside app/: it may include what the program may, and no test
+# or benchmark includes it.
+allowed[python]=${allowed[app]}
 
 # Tests under tests/<layer>/ may include their layer and below, the tests of those layers, and tests/support.
 # tests/support serves the tests of every layer, so it may include only what all of them may: distributions.
@@ -58,7 +61,9 @@ allowed[fuzz]="studies/input motion models distributions"
 layer_of() {
   local path=$1 rest
   case $path in
-    distributions/* | models/* | engine/* | motion/* | reports/* | app/* | benchmarks/* | fuzz/*) layer=${path%%/*} ;;
+    distributions/* | models/* | engine/* | motion/* | reports/* | app/* | python/* | benchmarks/* | fuzz/*)
+      layer=${path%%/*}
+      ;;
     studies/input/* | studies/pipeline/* | studies/runs/*)
       rest=${path#studies/}
       layer=studies/${rest%%/*}
@@ -85,6 +90,7 @@ declare -A third_party=(
   [nlohmann]="reports app tests/reports tests/app"
   [tbb]="engine tests/engine"
   [oneapi]="engine tests/engine"
+  [pybind11]="python"
 )
 
 where='see docs/architecture.md, "Layers"'
@@ -95,7 +101,7 @@ report() {
   violations=$((violations + 1))
 }
 
-mapfile -t sources < <(find distributions models engine motion studies reports app benchmarks fuzz tests \
+mapfile -t sources < <(find distributions models engine motion studies reports app python benchmarks fuzz tests \
                          -type f \( -name '*.hpp' -o -name '*.cpp' \) 2>/dev/null | LC_ALL=C sort)
 declare -A known=()
 for file in "${sources[@]}"; do

@@ -13,10 +13,13 @@ packages=(
   librandom123-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
   help2man
+  pybind11-dev python3-dev python3-numpy  # the Python module (cmake/python.cmake)
 )
-# Only the tests use these: libFuzzer (clang and its runtime), Google Benchmark's compare.py (scipy) and
-# headless Chromium for the HTML report.
-test_only_packages=(clang libclang-rt-14-dev python3-scipy chromium)
+# Only the tests use these: libFuzzer (clang and its runtime), Google Benchmark's compare.py (scipy),
+# headless Chromium for the HTML report, and pytest, matplotlib, pandas and PyYAML for the Python module's
+# tests and its example (python/, docs/python.md).
+test_only_packages=(clang libclang-rt-14-dev python3-scipy chromium python3-pytest python3-matplotlib
+  python3-pandas python3-yaml)
 
 case "${1:-}" in
   "") packages+=("${test_only_packages[@]}") ;;
