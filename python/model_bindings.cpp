@@ -114,6 +114,7 @@ std::string torques_array_json(
     clip.angle_rad.push_back(q);
   }
   clip.recorded.fill(true);
+  clip.loads.resize(clip.time_s.size());  // no loads, at every frame (motion/motion_torques.cpp reads each)
   return torques_of_clip(body_of(stature_m, mass_kg), clip, motion::SavitzkyGolay{sg_window, sg_order},
                          support);
 }

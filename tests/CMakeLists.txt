@@ -120,3 +120,8 @@ set_tests_properties(motion.shipped_clips_as_generated PROPERTIES TIMEOUT 60)
 # Output safety and signals of the binary (tests/app/output_safety_test.sh): /dev/full, a closed pipe, SIGINT.
 add_test(NAME app.output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/app/output_safety_test.sh $<TARGET_FILE:ergopop>)
 set_tests_properties(app.output_safety PROPERTIES LABELS app TIMEOUT 120)
+
+# The Python module's tests (tests/python/, pytest), when it is built (cmake/python.cmake).
+if(ERGOPOP_PYTHON)
+  add_subdirectory(python)
+endif()
