@@ -59,3 +59,18 @@ def test_tables_are_the_programs_table_files(ergopop, tmp_path):
         # Cells compared as the file has them (a missing value is null in both).
         rows = [[None if cell != cell else cell for cell in row] for row in frame.astype(object).values.tolist()]
         assert rows == table["rows"]
+
+
+def test_without_pandas_the_tables_are_the_files_dicts(tmp_path):
+    """pandas is never required: with its import blocked, a table is the dict of its JSON file."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; sys.modules['pandas'] = None\n"
+        "import ergopop\n"
+        "table = ergopop.run('drilling', workers=500).tables['population.shoulder']\n"
+        "assert isinstance(table, dict) and table['id'] == 'population.shoulder', table\n"
+        "assert len(table['rows']) > 0 and len(table['columns']) == len(table['rows'][0])\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
