@@ -1,7 +1,10 @@
 # `cpack` in the build folder writes two Debian packages from the install components (cmake/install.cmake):
 #   ergopop          the program, man page, studies and documentation; its Depends are computed by
 #                    dpkg-shlibdeps from the shared libraries the program links (oneTBB, SUNDIALS, …);
-#   libergopop-dev   the libraries, headers and CMake package, depending on the -dev packages they need.
+#   libergopop-dev   the libraries, headers and CMake package, depending on the -dev packages they need;
+#   python3-ergopop  the Python module (python/, docs/python.md) in Debian's dist-packages, when the build has
+#                    it (ERGOPOP_PYTHON); its Depends are the shared libraries' (dpkg-shlibdeps), the Python
+#                    version the extension was built for, and NumPy.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME ergopop)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
@@ -14,6 +17,9 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime development)
+if(ERGOPOP_PYTHON)
+  list(APPEND CPACK_COMPONENTS_ALL python)
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME ergopop)
@@ -25,4 +31,14 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # The Debian packages of the libraries the headers and the static libraries need (cmake/dependencies.cmake).
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
     "libeigen3-dev (>= 3.4), libboost-dev (>= 1.74), libtbb-dev, libsundials-dev, librandom123-dev, libyaml-cpp-dev, nlohmann-json3-dev (>= 3.10), libfmt-dev")
+
+set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-ergopop)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SHLIBDEPS ON)
+# The extension's file name carries the interpreter's ABI (cpython-311-…): only that python3 loads it.
+math(EXPR ergopop_next_python_minor "${Python3_VERSION_MINOR} + 1")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+    "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${ergopop_next_python_minor}), python3-numpy")
+set(CPACK_COMPONENT_PYTHON_DESCRIPTION
+    "Python module of ergopop: population statistics of joint fatigue in manual work\n The ergopop engine (Ma, Chablat, Bennis et al. 2010) from Python: studies, runs with the program's\n numbers, per-worker outcomes as NumPy arrays, and the body, torques and strengths of one person.")
 include(CPack)

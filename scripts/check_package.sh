@@ -2,8 +2,10 @@
 # Builds the Debian packages from a configured and built BUILD_DIR, unpacks them into a temporary root
 # (dpkg-deb -x, no installation on this machine), and checks that what a user gets works without the
 # source tree: the unpacked program runs the default study from an empty folder, the man page and the
-# studies are where the program's documentation says, and a program that embeds the engine builds against
-# the unpacked CMake package (examples/embed_engine) and reproduces the paper's MET-table centre cells.
+# studies are where the program's documentation says, a program that embeds the engine builds against
+# the unpacked CMake package (examples/embed_engine) and reproduces the paper's MET-table centre cells, and,
+# when the build has the Python module (python3-ergopop), Debian's python3 imports it from the unpacked
+# dist-packages and runs a study to the program's bytes.
 #
 #   scripts/check_package.sh [BUILD_DIR]      default: build/release
 set -euo pipefail
@@ -52,4 +54,19 @@ cmake --build "$work/embed" -j "$(nproc)" >>"$work/embed.log" || { cat "$work/em
 # S column: shoulder 176.94 s; the calibrated model gives 176.95 s (docs/sources.md, "The drilling case").
 grep -Eq '^shoulder: mean worker MET 176\.9[0-9] s$' "$work/embed.out" || fail "embed_engine printed: $(cat "$work/embed.out")"
 cat "$work/embed.out"
+
+if grep -q '^ERGOPOP_PYTHON:BOOL=ON' "$build_dir/CMakeCache.txt"; then
+  python_root="$root/usr/lib/python3/dist-packages"
+  [[ -f "$python_root/ergopop/__init__.py" ]] || fail "no python3-ergopop module in usr/lib/python3/dist-packages"
+  [[ -f "$root/usr/share/doc/python3-ergopop/copyright" ]] || fail "no python3-ergopop copyright file"
+  "$root/usr/bin/ergopop" run drilling --workers 2000 --format json --quiet >"$work/run.json"
+  (cd "$work/empty" && PYTHONPATH="$python_root" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -c '
+import sys, ergopop
+assert ergopop.__file__.startswith(sys.argv[1]), ergopop.__file__
+result = ergopop.run("drilling", workers=2000)
+assert result.json_text == open(sys.argv[2]).read(), "the module and the program differ"
+print("python3-ergopop: drilling, 2000 workers, shoulder not sustaining %.4f, as the program" %
+      result["population"]["shoulder"]["fraction_not_sustaining"])
+' "$python_root" "$work/run.json") || fail "the unpacked Python module"
+fi
 echo "check_package: ok"
